@@ -6,13 +6,14 @@ import type { V3 } from './head/sdf.js';
 import { buildSkin, buildBrows } from './head/skin.js';
 import { buildEyeball, buildLid } from './head/eyes.js';
 import { buildLining, buildTeeth, buildTongue, buildCavity } from './head/mouth.js';
-import { buildHair, buildEar, hairlineTheta } from './head/hair.js';
+import { buildHair, buildEar, hairlineTheta, hairEdgeVertex } from './head/hair.js';
 import type { MeshPart } from './head/mesh-part.js';
 import { pickFeaturePoints, pos } from './head/fdp-points.js';
 import { MORPH_FAPS, fapDisplacement, type DeformAnchors } from './head/deform.js';
 import { CENTRE } from './head/landmarks.js';
 import { exportGlb } from './head/glb.js';
 import { splitByMorphs, type MorphData, type MeshData } from './head/split.js';
+import { decimate } from './head/decimate.js';
 
 /** Eyelid and eyebrow FAPs: their own skin piece. */
 const UPPER_FAPS = new Set([19, 20, 21, 22, 31, 32, 33, 34, 35, 36, 37, 38]);
@@ -92,6 +93,16 @@ function mergeMeshData(name: string, list: Array<Omit<MeshData, 'remap'>>): { da
   return { data: { name, positions, colors, normals, indices, morphs }, remaps };
 }
 
+/**
+ * The skin piece no FAP moves (scalp, back of the head, neck) simplified within 0.12 mm of its surface, keeping
+ * its borders with the moving pieces, its feature points, colours and normals; remap composed with the split's.
+ */
+function simplifyStatic(piece: MeshData, fdpVertices: number[]): MeshData {
+  const locked = new Set(fdpVertices.map((v) => piece.remap[v]).filter((v) => v >= 0));
+  const { mesh, remap } = decimate(piece, { maxError: 0.0002, maxColour: 0.02, minNormalDot: 0.975, locked });
+  return { ...mesh, remap: piece.remap.map((v) => (v < 0 ? -1 : remap[v])) };
+}
+
 function spine(c: V3): V3 {
   return [0, Math.min(CENTRE[1], Math.max(-0.25, c[1])), c[1] < CENTRE[1] ? -0.015 : CENTRE[2]];
 }
@@ -124,7 +135,7 @@ export async function buildHead(): Promise<{ glb: Uint8Array; fdpJson: string; s
   const fdp = pickFeaturePoints({
     skin, slitUpper: skinR.slitUpper, slitLower: skinR.slitLower, cornerL, cornerR,
     eyeL, eyeR, lidUL, lidUR, lidLL, lidLR, lidEdgeMid: 15, lidCanthusOut: 25, lidCanthusIn: 5,
-    tongue, hair, hairEdgeFront: 30 * 80 + 40, hairEdgeL: 30 * 80 + 48, hairEdgeR: 30 * 80 + 32, earL, earR,
+    tongue, hair, hairEdgeFront: hairEdgeVertex(0), hairEdgeL: hairEdgeVertex(0.2 * Math.PI), hairEdgeR: hairEdgeVertex(-0.2 * Math.PI), earL, earR,
   });
   void lidCols;
   // the brow ribbons join the skin after the FDPs are picked (so no FDP lands on them)
@@ -138,6 +149,7 @@ export async function buildHead(): Promise<{ glb: Uint8Array; fdpJson: string; s
     browL: [fdp['4.1'].position, fdp['4.3'].position, fdp['4.5'].position],
   };
 
+  const skinFdpVertices = Object.values(fdp).filter((f) => f.part === skin.name).map((f) => f.index);
   const parts = [skin, liningU, liningL, teethU, teethL, tongue, cavity, eyeL, eyeR, lidUL, lidLL, lidUR, lidLR, hair, earL, earR];
   const root = new THREE.Group();
   root.name = 'labbra_head';
@@ -153,7 +165,6 @@ export async function buildHead(): Promise<{ glb: Uint8Array; fdpJson: string; s
     g0.setAttribute('position', new THREE.Float32BufferAttribute(part.positions, 3));
     g0.setIndex(part.indices);
     g0.computeVertexNormals();
-    triangles += part.indices.length / 3;
     const n = part.positions.length / 3;
     const morphData: MorphData[] = [];
     for (const m of MORPH_FAPS) {
@@ -171,9 +182,10 @@ export async function buildHead(): Promise<{ glb: Uint8Array; fdpJson: string; s
       normals: g0.getAttribute('normal').array as Float32Array, indices: part.indices, morphs: morphData,
     };
     // the skin is split so the face's many targets are blended only where they act
-    const pieces: MeshData[] = part.kind === 'skin'
+    let pieces: MeshData[] = part.kind === 'skin'
       ? splitByMorphs(base, [{ suffix: '_lips', faps: (f) => LIP_FAPS.has(f) }, { suffix: '_face', faps: (f) => !UPPER_FAPS.has(f) }, { suffix: '_brow', faps: (f) => UPPER_FAPS.has(f) }])
       : [{ ...base, remap: Int32Array.from({ length: n }, (_, i) => i) }];
+    if (part.kind === 'skin') pieces = pieces.map((piece) => (piece.morphs.length ? piece : simplifyStatic(piece, skinFdpVertices)));
     let mat = materials.get(part.material);
     if (!mat) {
       mat = new THREE.MeshStandardMaterial({ name: part.material, vertexColors: true, metalness: 0, roughness: MATERIALS[part.material].roughness });
@@ -195,6 +207,7 @@ export async function buildHead(): Promise<{ glb: Uint8Array; fdpJson: string; s
       g.setAttribute('normal', new THREE.Float32BufferAttribute(piece.normals, 3));
       g.setAttribute('color', new THREE.Float32BufferAttribute(piece.colors, 3));
       g.setIndex(piece.indices);
+      triangles += piece.indices.length / 3;
       if (piece.morphs.length) {
         g.morphAttributes.position = piece.morphs.map((m) => {
           const attr = new THREE.Float32BufferAttribute(m.data, 3);

@@ -69,11 +69,11 @@ export function buildLid(side: 1 | -1, upper: boolean): MeshPart {
   const kind = (upper ? 'lid_upper_' : 'lid_lower_') + (side > 0 ? 'l' : 'r');
   const part = newPart(kind, kind as MeshPart['kind'], 'skin');
   const c = eyeCentre(side);
-  const cols = 30, rows = 12;
+  const cols = 30, rows = 9;
   const idx: number[][] = [];
   for (let i = 0; i <= rows; i++) {
     const row: number[] = [];
-    const t = i / rows; // 0 at the lid edge
+    const t = (i / rows) ** 1.25; // 0 at the lid edge; rows closer there, where the lid curves most
     for (let j = 0; j <= cols; j++) {
       const phi = -1.5 + (3.0 * j) / cols;
       const edge = upper ? upperLidEdge(phi, side) : lowerLidEdge(phi, side);

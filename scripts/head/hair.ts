@@ -26,15 +26,29 @@ function hairThickness(p: V3, t: number): number {
   return crown * (1 - smoothstep(0.8, 1, t)) - 0.0012 * smoothstep(0.9, 1, t);
 }
 
+const HAIR_COLS = 80, HAIR_ROWS = 18;
+
+/** Azimuth of hair column j (0 = the forehead; evenly spaced: sparser columns at the back let the skin poke through the hairline there). */
+function hairPhi(j: number): number {
+  return -Math.PI + (2 * Math.PI * j) / HAIR_COLS;
+}
+
+/** Index of the hair vertex on the hairline (last row) nearest azimuth phi. */
+export function hairEdgeVertex(phi: number): number {
+  let best = 0;
+  for (let j = 1; j < HAIR_COLS; j++) if (Math.abs(hairPhi(j) - phi) < Math.abs(hairPhi(best) - phi)) best = j;
+  return HAIR_ROWS * HAIR_COLS + best;
+}
+
 export function buildHair(): MeshPart {
   const part = newPart('hair', 'hair', 'hair');
-  const cols = 80, rows = 30;
+  const cols = HAIR_COLS, rows = HAIR_ROWS;
   const idx: number[][] = [];
   for (let i = 0; i <= rows; i++) {
-    const t = (i + 0.3) / (rows + 0.3);
+    const t = 1 - (1 - (i + 0.3) / (rows + 0.3)) ** 1.3; // rows closer toward the hairline, where the cap thins
     const row: number[] = [];
     for (let j = 0; j < cols; j++) {
-      const phi = -Math.PI + (2 * Math.PI * j) / cols;
+      const phi = hairPhi(j);
       const th = hairlineTheta(phi) * t;
       const d: V3 = [Math.sin(th) * Math.sin(phi), Math.cos(th), Math.sin(th) * Math.cos(phi)];
       const base = castRay(CENTRE, d, headSdf);
@@ -56,7 +70,7 @@ export function buildHair(): MeshPart {
 /** An ear: a thin, tilted disc with a rim and a hollow (concha). */
 export function buildEar(side: 1 | -1): MeshPart {
   const part = newPart(side > 0 ? 'ear_l' : 'ear_r', 'ear', 'skin');
-  const rings = 16, segs = 28;
+  const rings = 12, segs = 22;
   const idx: number[][] = [];
   const c: V3 = [side * 0.0695, -0.019, -0.008];
   for (let i = 0; i <= rings; i++) {

@@ -80,10 +80,13 @@ function detail(p: V3): number {
   const x = p[0], s = x / MOUTH_W, ax = Math.abs(s);
   const dy = p[1] - mouthLineY(x);
   let d = 0;
-  const taper = Math.max(0, 1 - ax * ax) ** 0.8;
+  // only on the face: the lip rows' height also passes round the back of the neck
+  const front = smoothstep(0.02, 0.05, p[2]);
+  if (front === 0) return 0;
+  const taper = Math.max(0, 1 - ax * ax) ** 1.1;
   if (dy >= 0) {
     const h = upperLipH(s);
-    d += 0.0029 * taper * bump((dy - 0.45 * h) / (0.8 * h));
+    d += 0.0024 * taper * bump((dy - 0.45 * h) / (0.8 * h));
     d += 0.00035 * taper * Math.exp(-(((dy - h) / 0.0007) ** 2)); // white roll at the vermilion border
     // philtrum: two ridges converging toward the nose, a groove between
     const top = NOSE_BASE_Y - mouthLineY(0);
@@ -95,7 +98,7 @@ function detail(p: V3): number {
     }
   } else {
     const h = lowerLipH(s), e = -dy;
-    d += 0.0034 * taper * bump((e - 0.5 * h) / (0.85 * h));
+    d += 0.0029 * taper * bump((e - 0.5 * h) / (0.85 * h));
     d += 0.0002 * taper * Math.exp(-(((e - h) / 0.0008) ** 2));
     d -= 0.0021 * bump(x / 0.028) * Math.exp(-(((e - h - 0.0075) / 0.0055) ** 2)); // mentolabial sulcus
   }
@@ -105,7 +108,7 @@ function detail(p: V3): number {
   d -= 0.0012 * bump(Math.hypot(Math.abs(x) - MOUTH_W * 1.02, dy) / 0.0045);
   // nostrils
   d -= 0.0022 * bump(Math.hypot((Math.abs(x) - 0.0062) / 0.0038, (p[1] + 0.0382) / 0.0022, (p[2] - 0.0905) / 0.006));
-  return d;
+  return d * front;
 }
 
 /** The brow line at t = 0 (inner end) … 1 (outer end): lateral offset, centre height and half thickness (m). */
@@ -169,7 +172,7 @@ function colourAt(p: V3, base: V3): V3 {
   const blush = Math.exp(-(((Math.abs(x) - 0.044) / 0.02) ** 2) - (((p[1] + 0.028) / 0.022) ** 2)) * (p[2] > 0.02 ? 1 : 0);
   c = mix3(c, BLUSH, 0.45 * blush);
   const h = dy >= 0 ? upperLipH(s) : lowerLipH(s);
-  const lipness = (1 - smoothstep(h - 0.0009, h + 0.0006, Math.abs(dy))) * (1 - smoothstep(0.93, 1.04, ax));
+  const lipness = (1 - smoothstep(h - 0.0009, h + 0.0006, Math.abs(dy))) * (1 - smoothstep(0.93, 1.04, ax)) * smoothstep(0.02, 0.05, p[2]);
   c = mix3(c, LIP, lipness);
   c = mix3(c, LIP_INNER, lipness * Math.exp(-((dy / 0.0016) ** 2)));
   const nostril = bump(Math.hypot((Math.abs(x) - 0.0062) / 0.0042, (p[1] + 0.0385) / 0.0028, (p[2] - 0.0905) / 0.007));

@@ -1,0 +1,91 @@
+// The static-skin simplifier (scripts/head/decimate.ts, quadric error metrics): stays on the surface, keeps borders, feature points, colours and orientation.
+import { describe, expect, it } from 'vitest';
+import fc from 'fast-check';
+import { decimate } from '../../scripts/head/decimate.js';
+
+/** A cap of a sphere of radius r (polar angle up to maxTheta), as a grid mesh with an open border; normals outward. */
+function sphereCap(r: number, rows: number, cols: number, maxTheta: number, colour: (i: number, j: number) => number = () => 0.5) {
+  const pos: number[] = [], nrm: number[] = [], col: number[] = [], indices: number[] = [];
+  pos.push(0, r, 0); nrm.push(0, 1, 0); col.push(0.5, 0.5, 0.5);
+  for (let i = 1; i <= rows; i++) for (let j = 0; j < cols; j++) {
+    const th = (maxTheta * i) / rows, ph = (2 * Math.PI * j) / cols;
+    const n = [Math.sin(th) * Math.cos(ph), Math.cos(th), Math.sin(th) * Math.sin(ph)];
+    pos.push(r * n[0], r * n[1], r * n[2]); nrm.push(...n); const c = colour(i, j); col.push(c, c, c);
+  }
+  const id = (i: number, j: number) => (i === 0 ? 0 : 1 + (i - 1) * cols + (j % cols));
+  for (let j = 0; j < cols; j++) indices.push(0, id(1, j + 1), id(1, j));
+  for (let i = 1; i < rows; i++) for (let j = 0; j < cols; j++) {
+    indices.push(id(i, j), id(i, j + 1), id(i + 1, j + 1), id(i, j), id(i + 1, j + 1), id(i + 1, j));
+  }
+  return { name: 'cap', positions: new Float32Array(pos), normals: new Float32Array(nrm), colors: new Float32Array(col), indices, morphs: [] };
+}
+
+function triNormal(P: Float32Array, I: number[], t: number): number[] {
+  const [a, b, c] = [I[3 * t], I[3 * t + 1], I[3 * t + 2]];
+  const u = [0, 1, 2].map((k) => P[3 * b + k] - P[3 * a + k]), v = [0, 1, 2].map((k) => P[3 * c + k] - P[3 * a + k]);
+  return [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+}
+
+const opts = { maxError: 0.0002, maxColour: 0.02, minNormalDot: 0.975, locked: new Set<number>() };
+
+describe('static skin simplification', () => {
+  it('removes vertices of a finely sampled smooth surface while every triangle stays within the error of it and faces outward', () => {
+    fc.assert(fc.property(fc.integer({ min: 8, max: 22 }), fc.integer({ min: 16, max: 48 }), fc.double({ min: 0.05, max: 0.15, noNaN: true }), (rows, cols, r) => {
+      const cap = sphereCap(r, rows, cols, 1.2);
+      const { mesh, remap } = decimate(cap, opts);
+      const n0 = cap.positions.length / 3, n1 = mesh.positions.length / 3;
+      expect(n1).toBeLessThanOrEqual(n0);
+      // vertices kept are the original vertices unchanged (half-edge collapses never move a vertex)
+      for (let v = 0; v < n0; v++) if (remap[v] >= 0) for (let k = 0; k < 3; k++) expect(mesh.positions[3 * remap[v] + k]).toBe(cap.positions[3 * v + k]);
+      // every triangle's centroid within the chord error of the sphere; normals outward
+      const P = mesh.positions, I = mesh.indices;
+      for (let t = 0; t < I.length / 3; t++) {
+        const c = [0, 1, 2].map((k) => (P[3 * I[3 * t] + k] + P[3 * I[3 * t + 1] + k] + P[3 * I[3 * t + 2] + k]) / 3);
+        const d = r - Math.hypot(c[0], c[1], c[2]);
+        expect(d).toBeGreaterThanOrEqual(-1e-7);
+        expect(d).toBeLessThan(0.0015);
+        const nn = triNormal(P, I, t);
+        expect(nn[0] * c[0] + nn[1] * c[1] + nn[2] * c[2]).toBeGreaterThan(0);
+      }
+    }), { numRuns: 12 });
+  });
+
+  it('simplifies a dense cap a lot and never moves or drops its open border', () => {
+    const cap = sphereCap(0.1, 40, 96, 1.0);
+    const { mesh, remap } = decimate(cap, opts);
+    expect(mesh.indices.length).toBeLessThan(0.6 * cap.indices.length);
+    const border = Array.from({ length: 96 }, (_, j) => 1 + 39 * 96 + j);
+    for (const v of border) expect(remap[v]).toBeGreaterThanOrEqual(0);
+    // every border edge is still an edge used by exactly one triangle
+    const use = new Map<string, number>();
+    for (let t = 0; t < mesh.indices.length / 3; t++) for (let c = 0; c < 3; c++) {
+      const a = mesh.indices[3 * t + c], b = mesh.indices[3 * t + ((c + 1) % 3)];
+      const k = `${Math.min(a, b)},${Math.max(a, b)}`;
+      use.set(k, (use.get(k) ?? 0) + 1);
+    }
+    for (let j = 0; j < 96; j++) {
+      const a = remap[border[j]], b = remap[border[(j + 1) % 96]];
+      expect(use.get(`${Math.min(a, b)},${Math.max(a, b)}`)).toBe(1);
+    }
+    for (const u of use.values()) expect(u).toBeLessThanOrEqual(2);
+  });
+
+  it('keeps locked vertices and vertices whose colour differs from all neighbours', () => {
+    const cap = sphereCap(0.1, 20, 40, 1.0, (i, j) => (i === 10 && j === 5 ? 0.9 : 0.5));
+    const spot = 1 + 9 * 40 + 5;
+    const { remap } = decimate(cap, { ...opts, locked: new Set([0, 100]) });
+    expect(remap[0]).toBeGreaterThanOrEqual(0);
+    expect(remap[100]).toBeGreaterThanOrEqual(0);
+    expect(remap[spot]).toBeGreaterThanOrEqual(0);
+  });
+
+  it('is deterministic', () => {
+    const a = decimate(sphereCap(0.1, 24, 50, 1.1), opts), b = decimate(sphereCap(0.1, 24, 50, 1.1), opts);
+    expect(a.mesh.indices).toEqual(b.mesh.indices);
+  });
+
+  it('refuses a mesh with morph targets (its vertices move; only static skin is simplified)', () => {
+    const cap = { ...sphereCap(0.1, 6, 12, 1.0), morphs: [{ fap: 3, data: new Float32Array(3 * 73) }] };
+    expect(() => decimate(cap, opts)).toThrow(/cap has morph targets/);
+  });
+});
