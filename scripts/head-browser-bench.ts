@@ -1,5 +1,5 @@
-// `npm run bench:head-browser`: the head at 640×480 in headless Chromium (SwiftShader): time to first frame after page load and frames per second, from a production build of head-bench.html (and the dev server for comparison).
-import { copyFileSync, mkdirSync } from 'node:fs';
+// `npm run bench:head-browser`: the head at 640×480 in headless Chromium (SwiftShader): frames per second, Chromium's CPU time per frame and time to first frame, medians of interleaved runs against a baseline, from a production build of head-bench.html.
+import { copyFileSync, mkdirSync, readdirSync, readFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join } from 'node:path';
@@ -27,23 +27,54 @@ async function servePublished(): Promise<{ url: string; server: Server }> {
   return { url: `http://127.0.0.1:${(server.address() as AddressInfo).port}`, server };
 }
 
-async function run(page: Page, url: string): Promise<BenchResult> {
-  await page.goto(url);
-  await page.waitForFunction(() => document.title === 'done', undefined, { timeout: 120000 });
-  return page.evaluate(() => (window as unknown as { benchResult: BenchResult }).benchResult);
+/** CPU time (ms) used so far by every Chromium process: software WebGL runs on the CPU, so this is the frame's real cost, less disturbed by other load than fps. */
+function chromiumCpuMs(): number {
+  let ticks = 0;
+  for (const d of readdirSync('/proc')) {
+    if (!/^\d+$/.test(d)) continue;
+    try {
+      if (!readFileSync(`/proc/${d}/cmdline`, 'utf8').includes('chromium')) continue;
+      const f = readFileSync(`/proc/${d}/stat`, 'utf8').split(') ')[1].split(' ');
+      ticks += Number(f[11]) + Number(f[12]); // utime + stime
+    } catch { /* the process ended */ }
+  }
+  return (ticks * 1000) / 100; // USER_HZ = 100 on Linux
 }
+
+interface Run extends BenchResult { cpuMsPerFrame: number }
+
+async function run(page: Page, url: string): Promise<Run> {
+  await page.goto(url);
+  await page.waitForFunction(() => document.title === 'loop' || document.title === 'done', undefined, { timeout: 120000, polling: 5 });
+  const c0 = chromiumCpuMs();
+  await page.waitForFunction(() => document.title === 'done', undefined, { timeout: 120000 });
+  const c1 = chromiumCpuMs();
+  const r = await page.evaluate(() => (window as unknown as { benchResult: BenchResult }).benchResult);
+  return { ...r, cpuMsPerFrame: (c1 - c0) / r.frames };
+}
+
+const median = (v: number[]): number => { const s = [...v].sort((a, b) => a - b); return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2; };
+const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 5);
 
 const e2e = await startE2e();
 const published = await servePublished();
 try {
   const page = await e2e.page(640, 480);
   await run(page, `${published.url}/head-bench.html?seconds=0.2`); // warm the browser's caches once
-  for (const [label, query] of [['default: no MSAA on software WebGL', ''], ['4x MSAA forced', '&aa=1']] as const) {
-    const r = await run(page, `${published.url}/head-bench.html?seconds=4${query}`);
-    console.log(`bench: head browser first frame (built page, ${label}) ${r.firstFrameMs.toFixed(0)} ms`);
-    // (the page's timer is coarsened to 0.1 ms without cross-origin isolation, so applyFaps is timed in Node: scripts/bench-head.ts)
-    console.log(`bench: head browser 640x480 fps (${label}) ${r.fps.toFixed(1)} (${r.frames} frames)`);
+  // the head as shipped, and the baseline (three.js GPU morphs, PBR eyes and teeth, per-pixel colour encoding), interleaved
+  const variants = [['head', ''], ['baseline', '&baseline=1']] as const;
+  const runs: Record<string, Run[]> = { head: [], baseline: [] };
+  for (let k = 0; k < ROUNDS; k++) for (const [name, query] of variants) runs[name].push(await run(page, `${published.url}/head-bench.html?seconds=4${query}`));
+  for (const [name] of variants) {
+    const r = runs[name];
+    console.log(`bench: head browser 640x480 (${name}) fps median ${median(r.map((x) => x.fps)).toFixed(1)} [${r.map((x) => x.fps.toFixed(1)).join(' ')}], Chromium CPU per frame median ${median(r.map((x) => x.cpuMsPerFrame)).toFixed(1)} ms, first frame median ${median(r.map((x) => x.firstFrameMs)).toFixed(0)} ms`);
   }
+  const ratio = (f: (x: Run) => number) => (median(runs.head.map(f)) / median(runs.baseline.map(f))).toFixed(2);
+  console.log(`bench: head vs baseline (same run): fps ×${ratio((x) => x.fps)}, CPU per frame ×${ratio((x) => x.cpuMsPerFrame)}`);
+  const empty = await run(page, `${published.url}/head-bench.html?seconds=3&empty=1`);
+  console.log(`bench: empty scene (the frame's fixed cost): Chromium CPU per frame ${empty.cpuMsPerFrame.toFixed(1)} ms, ${empty.fps.toFixed(1)} fps`);
+  const aa = await run(page, `${published.url}/head-bench.html?seconds=3&aa=1`);
+  console.log(`bench: head browser 640x480 fps (4x MSAA forced) ${aa.fps.toFixed(1)}`);
   await run(page, `${e2e.baseUrl}/head-bench.html?seconds=0.2`);
   const dev = await run(page, `${e2e.baseUrl}/head-bench.html?seconds=0.5`);
   console.log(`bench: head browser first frame (dev server) ${dev.firstFrameMs.toFixed(0)} ms`);

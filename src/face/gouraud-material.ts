@@ -1,7 +1,7 @@
 // A matte (Lambert) material lit per vertex from an irradiance spherical harmonic (Ramamoorthi & Hanrahan 2001, "An Efficient Representation for Irradiance Environment Maps": 9 L2 coefficients): the scene's ambient, hemisphere and directional lights folded into 9 colours once per frame, so the vertex shader does a short polynomial instead of a light loop and the fragment shader nothing (cheap on software WebGL; the head has ~3 px per triangle at 640×480).
 import {
-  Color, FrontSide, ShaderMaterial, Vector3,
-  type Camera, type Light, type Object3D, type Scene, type Side, type WebGLRenderer,
+  Color, FrontSide, LinearSRGBColorSpace, NoToneMapping, ShaderMaterial, SRGBColorSpace, Vector3,
+  type Camera, type Light, type Object3D, type Scene, type Side, type WebGLProgramParametersWithUniforms, type WebGLRenderer,
 } from 'three';
 
 const vertexShader = /* glsl */ `
@@ -12,6 +12,16 @@ uniform vec3 irradianceSH[ 9 ];
 varying vec3 vLightFront;
 #ifdef DOUBLE_SIDED
 varying vec3 vLightBack;
+#endif
+#ifdef SPECULAR
+varying vec3 vNormalW;
+varying vec3 vViewW;
+#endif
+#if defined( VERTEX_OUTPUT ) && ! defined( encodeSRGB )
+// IEC 61966-2-1 sRGB transfer, per vertex: the fragment shader then only writes the interpolated colour
+vec3 encodeSRGB( vec3 c ) {
+  return mix( pow( c, vec3( 0.41666 ) ) * 1.055 - vec3( 0.055 ), c * 12.92, vec3( lessThanEqual( c, vec3( 0.0031308 ) ) ) );
+}
 #endif
 
 void main() {
@@ -30,6 +40,16 @@ void main() {
   #ifdef DOUBLE_SIDED
   vLightBack = max( even - odd, vec3( 0.0 ) );
   #endif
+  #ifdef VERTEX_OUTPUT
+  vLightFront = encodeSRGB( min( vColor.rgb * vLightFront, vec3( 1.0 ) ) );
+  #ifdef DOUBLE_SIDED
+  vLightBack = encodeSRGB( min( vColor.rgb * vLightBack, vec3( 1.0 ) ) );
+  #endif
+  #endif
+  #ifdef SPECULAR
+  vNormalW = n;
+  vViewW = cameraPosition - ( modelMatrix * vec4( transformed, 1.0 ) ).xyz;
+  #endif
 }
 `;
 
@@ -40,6 +60,14 @@ varying vec3 vLightFront;
 #ifdef DOUBLE_SIDED
 varying vec3 vLightBack;
 #endif
+#ifdef SPECULAR
+uniform vec3 keyDir;
+uniform vec3 keyColor;
+uniform float shininess;
+uniform float specular;
+varying vec3 vNormalW;
+varying vec3 vViewW;
+#endif
 
 void main() {
   #ifdef DOUBLE_SIDED
@@ -47,14 +75,28 @@ void main() {
   #else
   vec3 light = vLightFront;
   #endif
-  gl_FragColor = vec4( vColor.rgb * light, 1.0 );
+  #ifdef VERTEX_OUTPUT
+  gl_FragColor = vec4( light, 1.0 );
+  #else
+  vec3 rgb = vColor.rgb * light;
+  #ifdef SPECULAR
+  // Blinn-Phong highlight of the key light, normalised ((s + 8) / 8π), per pixel: only the small, shiny parts (eyes, teeth) pay for it
+  vec3 h = normalize( keyDir + normalize( vViewW ) );
+  float nh = max( dot( normalize( vNormalW ), h ), 0.0 );
+  rgb += keyColor * ( specular * ( shininess + 8.0 ) / 25.13 * pow( nh, shininess ) * max( dot( normalize( vNormalW ), keyDir ), 0.0 ) );
+  #endif
+  gl_FragColor = vec4( rgb, 1.0 );
   #include <tonemapping_fragment>
   #include <colorspace_fragment>
+  #endif
 }
 `;
 
 /** Shared by every such material: the 9 coefficients (already × 1/π, the Lambert BRDF), world space. */
 const SH = Array.from({ length: 9 }, () => new Vector3());
+/** The brightest directional light (world direction toward it, colour × intensity): the specular highlight's. */
+const KEY_DIR = new Vector3(0, 0, 1), KEY_COLOR = new Color(0, 0, 0);
+let keyPower = 0;
 let shFrame = -1;
 let shScene: Scene | null = null;
 const dir = new Vector3(), tmp = new Vector3(), col = new Color();
@@ -87,6 +129,8 @@ function addLight(o: Object3D): void {
   } else if (l.isDirectionalLight && l.target) {
     dir.setFromMatrixPosition(l.matrixWorld).sub(tmp.setFromMatrixPosition(l.target.matrixWorld)).normalize();
     addDirectional(col, dir);
+    const power = col.r + col.g + col.b;
+    if (power > keyPower) { keyPower = power; KEY_DIR.copy(dir); KEY_COLOR.copy(col); }
   }
 }
 
@@ -96,6 +140,7 @@ function gatherLights(renderer: WebGLRenderer, scene: Scene): void {
   if (frame === shFrame && scene === shScene) return;
   shFrame = frame; shScene = scene;
   for (const v of SH) v.set(0, 0, 0);
+  keyPower = 0; KEY_COLOR.setRGB(0, 0, 0);
   scene.traverseVisible(addLight);
 }
 
@@ -103,9 +148,36 @@ function onBeforeRender(renderer: WebGLRenderer, scene: Scene, _camera: Camera):
   gatherLights(renderer, scene);
 }
 
-/** A vertex-coloured matte material lit per vertex by the scene's ambient, hemisphere and directional lights. */
-export function createGouraudMaterial(name: string, side: Side = FrontSide): ShaderMaterial {
-  const m = new ShaderMaterial({ name, uniforms: { irradianceSH: { value: SH } }, vertexShader, fragmentShader, vertexColors: true, side });
+export interface GouraudSpecular {
+  /** Share of the key light reflected at the highlight's peak (0–1). */
+  strength: number;
+  /** Blinn-Phong exponent: larger is a smaller, sharper highlight. */
+  shininess: number;
+}
+
+/**
+ * A vertex-coloured matte material lit per vertex by the scene's ambient, hemisphere and directional lights;
+ * with `specular`, plus a per-pixel highlight of the brightest directional light (eyes, teeth).
+ */
+export function createGouraudMaterial(name: string, side: Side = FrontSide, specular?: GouraudSpecular): ShaderMaterial {
+  const uniforms: Record<string, { value: unknown }> = { irradianceSH: { value: SH } };
+  if (specular) Object.assign(uniforms, { keyDir: { value: KEY_DIR }, keyColor: { value: KEY_COLOR }, shininess: { value: specular.shininess }, specular: { value: specular.strength } });
+  const m = new ShaderMaterial({ name, uniforms, vertexShader, fragmentShader, vertexColors: true, side, defines: specular ? { SPECULAR: '' } : {} });
   m.onBeforeRender = onBeforeRender;
+  if (!specular) m.onBeforeCompile = vertexOutput;
   return m;
+}
+
+/**
+ * Matte parts drawn straight to an sRGB or linear target without tone mapping get their final colour per vertex
+ * (VERTEX_OUTPUT): the fragment shader then costs one interpolation and a write, where per-pixel sRGB encoding was
+ * a third of the frame on software WebGL. (The colour space and tone mapping are part of three's program key.)
+ */
+function vertexOutput(p: WebGLProgramParametersWithUniforms): void {
+  if (p.toneMapping !== NoToneMapping) return;
+  const srgb = p.outputColorSpace === SRGBColorSpace;
+  if (!srgb && p.outputColorSpace !== LinearSRGBColorSpace) return;
+  const head = `#define VERTEX_OUTPUT\n${srgb ? '' : '#define encodeSRGB( c ) ( c )\n'}`;
+  p.vertexShader = head + p.vertexShader;
+  p.fragmentShader = head + p.fragmentShader;
 }

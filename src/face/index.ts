@@ -1,5 +1,6 @@
 // The `labbra/face` entry: the MPEG-4 head in three.js (FDP feature points, FAPU, one morph target per FAP) and its animation clips.
 export { MpegHead } from './mpeg-head.js';
+export type { MpegHeadOptions } from './mpeg-head.js';
 export { createThreePointLights } from './lights.js';
 export { parseHeadMeta } from './fdp.js';
 export type { HeadMeta, FeaturePoint, MorphReference, Vec3 } from './fdp.js';

@@ -1,6 +1,6 @@
 // The MPEG-4 head (paper §3: "Our 3D facial model is compliant with MPEG-4 standard"): loads head.glb, measures its FAPU from its FDPs, applies FAP frames.
 import {
-  BackSide, DoubleSide, FrontSide, Group, MeshBasicMaterial, MeshStandardMaterial,
+  BackSide, DoubleSide, FrontSide, Group, MeshBasicMaterial,
   type Material, type Mesh, type Object3D,
 } from 'three';
 import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
@@ -12,6 +12,7 @@ import { fapuFromFdp } from './fapu.js';
 import { applyMorphMap, buildMorphMap, type MorphMap } from './morph-map.js';
 import { createGouraudMaterial } from './gouraud-material.js';
 import { buildLipPairs, resolveLipContact, type LipPair } from './lip-contact.js';
+import { blendMorphs, createMorphBlend, morphDelta, type MorphBlend } from './morph-blend.js';
 
 const AU = 1e-5;
 
@@ -24,10 +25,10 @@ function faceMaterial(name: string, old: Material, mesh: string): Material {
     case 'skin':
       return createGouraudMaterial(name, THIN.test(mesh) ? DoubleSide : FrontSide);
     case 'eye':
-      return new MeshStandardMaterial({ ...base, roughness: 0.2 });
+      return createGouraudMaterial(name, FrontSide, { strength: 0.3, shininess: 220 });
     case 'cavity':
       return new MeshBasicMaterial({ ...base, side: BackSide });
-    case 'teeth': return new MeshStandardMaterial({ ...base, roughness: 0.32, side: DoubleSide });
+    case 'teeth': return createGouraudMaterial(name, DoubleSide, { strength: 0.12, shininess: 24 });
     case 'lining': return createGouraudMaterial(name, DoubleSide);
     case 'tongue': return createGouraudMaterial(name);
     case 'hair': return createGouraudMaterial(name);
@@ -47,6 +48,16 @@ function drawOrder(name: string): number {
   return 7; // cavity last
 }
 
+export interface MpegHeadOptions {
+  /**
+   * Where morph targets are blended. 'cpu' (default): `applyFaps` writes the blended vertices and three.js draws
+   * them with a morph-free shader — on software WebGL (SwiftShader) the shader would pay for every target at
+   * every vertex. 'gpu': three.js's own morph-target shader (cheaper on a hardware GPU; an AnimationMixer then
+   * needs no `updateMorphs` call).
+   */
+  morphs?: 'cpu' | 'gpu';
+}
+
 export class MpegHead {
   /** Add this to a scene. */
   readonly object: Object3D;
@@ -58,17 +69,20 @@ export class MpegHead {
   readonly supportedFaps: readonly number[];
   private readonly map: MorphMap;
   private readonly lipPairs: LipPair[];
+  private readonly blends: MorphBlend[];
   private readonly work: FapFrame = createFapFrame();
   private readonly eyeL: Object3D | undefined;
   private readonly eyeR: Object3D | undefined;
 
-  private constructor(object: Object3D, meta: HeadMeta, measures: FaceMeasures, fapu: Fapu, map: MorphMap, eyes: [Object3D?, Object3D?]) {
+  private constructor(object: Object3D, meta: HeadMeta, measures: FaceMeasures, fapu: Fapu, map: MorphMap, eyes: [Object3D?, Object3D?], options: MpegHeadOptions) {
     this.object = object;
     this.meta = meta;
     this.measures = measures;
     this.fapu = fapu;
     this.map = map;
     this.lipPairs = buildLipPairs(map, meta);
+    // after the lip pairs have read the morph targets: they move to the CPU (cheaper than the shader on software WebGL)
+    this.blends = options.morphs === 'gpu' ? [] : map.meshes.map(createMorphBlend).filter((b): b is MorphBlend => b !== undefined);
     [this.eyeL, this.eyeR] = eyes;
     const s = new Set(map.faps);
     if (this.eyeL) { s.add(23); s.add(25); }
@@ -77,28 +91,31 @@ export class MpegHead {
   }
 
   /** Fetch and set up a head .glb (e.g. `models/head.glb`). */
-  static async load(url: string): Promise<Result<MpegHead>> {
+  static async load(url: string, options: MpegHeadOptions = {}): Promise<Result<MpegHead>> {
     let gltf: GLTF;
     try {
       gltf = await new GLTFLoader().loadAsync(url);
     } catch (e) {
       return fail({ code: 'head.load', input: url, message: `cannot load the head: ${(e as Error).message}`, expected: 'a reachable binary glTF (.glb) file' });
     }
-    return MpegHead.fromScene(gltf.scene, url);
+    return MpegHead.fromScene(gltf.scene, url, options);
   }
 
   /** Parse a head from .glb bytes (works in Node too). */
-  static async parse(data: ArrayBuffer, input = 'head.glb'): Promise<Result<MpegHead>> {
+  static async parse(data: ArrayBuffer, input = 'head.glb', options: MpegHeadOptions = {}): Promise<Result<MpegHead>> {
     try {
       const gltf = await new GLTFLoader().parseAsync(data, '');
-      return MpegHead.fromScene(gltf.scene, input);
+      return MpegHead.fromScene(gltf.scene, input, options);
     } catch (e) {
       return fail({ code: 'head.parse', input, message: `not a readable glTF: ${(e as Error).message}`, expected: 'a binary glTF 2.0 (.glb) head' });
     }
   }
 
   /** Set up a head from an already loaded glTF scene. */
-  static fromScene(scene: Object3D, input = 'head'): Result<MpegHead> {
+  static fromScene(scene: Object3D, input = 'head', options: MpegHeadOptions = {}): Result<MpegHead> {
+    if (options.morphs !== undefined && options.morphs !== 'cpu' && options.morphs !== 'gpu') {
+      return fail({ code: 'head.options.morphs', input: `${input}: options.morphs`, message: `unknown morph blending ${JSON.stringify(options.morphs)}`, expected: "'cpu' or 'gpu'" });
+    }
     let extrasHolder: Object3D | undefined;
     scene.traverse((o) => { if (!extrasHolder && (o.userData as { mpeg4?: unknown }).mpeg4) extrasHolder = o; });
     const meta = parseHeadMeta(extrasHolder?.userData, input);
@@ -130,7 +147,7 @@ export class MpegHead {
       mesh.position.set(mesh.position.x - c[0], mesh.position.y - c[1], mesh.position.z - c[2]);
       return pivot;
     }) as [Object3D?, Object3D?];
-    return ok(new MpegHead(scene, meta.value, f.value.measures, f.value.fapu, map.value, eyes));
+    return ok(new MpegHead(scene, meta.value, f.value.measures, f.value.fapu, map.value, eyes, options));
   }
 
   /**
@@ -142,15 +159,37 @@ export class MpegHead {
     w.set(frame);
     resolveLipContact(this.lipPairs, w);
     applyMorphMap(this.map, w);
+    this.updateMorphs();
     // eyeballs 23–26: yaw positive = toward the face's left (+x), pitch positive = down
     if (this.eyeL) this.eyeL.rotation.set(w[25] * AU, w[23] * AU, 0);
     if (this.eyeR) this.eyeR.rotation.set(w[26] * AU, w[24] * AU, 0);
+  }
+
+  /**
+   * Blends the meshes' `morphTargetInfluences` into their vertex buffers. `applyFaps` and `reset` do it; call it
+   * yourself, before rendering, after writing influences another way (an AnimationMixer playing
+   * `tracksToHeadAnimationClip`). Only meshes whose influences changed are touched; no allocation.
+   */
+  updateMorphs(): void {
+    for (let i = 0; i < this.blends.length; i++) blendMorphs(this.blends[i]);
+  }
+
+  /** The position deltas (3 per vertex, model units) of the morph target of `fap` on mesh `meshName`, or undefined. */
+  morphTarget(meshName: string, fap: number): Float32Array | undefined {
+    const mesh = this.object.getObjectByName(meshName) as Mesh | undefined;
+    const i = mesh?.morphTargetDictionary?.[`fap${fap}`];
+    if (!mesh || i === undefined) return undefined;
+    const b = this.blends.find((x) => x.mesh === mesh);
+    if (b) return morphDelta(b, i);
+    const a = mesh.geometry.morphAttributes.position?.[i];
+    return a ? Float32Array.from(a.array) : undefined;
   }
 
   /** Back to the neutral face. */
   reset(): void {
     this.work.fill(0);
     applyMorphMap(this.map, this.work);
+    this.updateMorphs();
     this.eyeL?.rotation.set(0, 0, 0);
     this.eyeR?.rotation.set(0, 0, 0);
   }

@@ -2,7 +2,8 @@
 import { readFileSync, statSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import type { Mesh } from 'three';
+import type { BufferAttribute, Mesh } from 'three';
+import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { createFapFrame } from '../../src/core/fap.js';
 import { visemeFapFrame } from '../../src/core/viseme-frame.js';
 import { MpegHead } from '../../src/face/mpeg-head.js';
@@ -17,23 +18,15 @@ function bytes(): ArrayBuffer {
   return b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength);
 }
 
-/** Morphed position of FDP `name` under the head's current influences (metres). */
+/** Position of FDP `name` as drawn: the mesh's (CPU-blended) position buffer (metres). */
 function morphed(name: string): [number, number, number] {
   const p = head.meta.fdp[name];
-  const mesh = head.object.getObjectByName(p.mesh) as Mesh;
-  const base = mesh.geometry.attributes.position;
-  const out: [number, number, number] = [base.getX(p.vertex), base.getY(p.vertex), base.getZ(p.vertex)];
-  (mesh.geometry.morphAttributes.position ?? []).forEach((m, i) => {
-    const w = mesh.morphTargetInfluences![i];
-    out[0] += w * m.getX(p.vertex); out[1] += w * m.getY(p.vertex); out[2] += w * m.getZ(p.vertex);
-  });
-  return out;
+  const pos = (head.object.getObjectByName(p.mesh) as Mesh).geometry.attributes.position;
+  return [pos.getX(p.vertex), pos.getY(p.vertex), pos.getZ(p.vertex)];
 }
 
 function morphOf(meshName: string, fap: number): Float32Array | undefined {
-  const mesh = head.object.getObjectByName(meshName) as Mesh;
-  const i = mesh.morphTargetDictionary?.[`fap${fap}`];
-  return i === undefined ? undefined : (mesh.geometry.morphAttributes.position![i].array as Float32Array);
+  return head.morphTarget(meshName, fap);
 }
 
 beforeAll(async () => {
@@ -144,6 +137,69 @@ describe('applyFaps', () => {
     f[3] = 100; f[5] = 900;
     head.applyFaps(f);
     expect(f[5]).toBe(900);
+  });
+});
+
+describe('morph targets blended on the CPU', () => {
+  it('draws exactly base + Σ influence × target of the glTF morph targets, with a morph-free shader', async () => {
+    const raw = await new GLTFLoader().parseAsync(bytes(), '');
+    const f = visemeFapFrame('u1');
+    if (!f.ok) throw new Error('u1');
+    head.applyFaps(f.value);
+    let checked = 0;
+    head.object.traverse((o) => {
+      const m = o as Mesh;
+      if (!m.isMesh || !m.morphTargetInfluences) return;
+      expect(m.geometry.morphAttributes.position).toBeUndefined();
+      const ref = raw.scene.getObjectByName(m.name) as Mesh;
+      const base = ref.geometry.attributes.position, drawn = m.geometry.attributes.position;
+      const targets = ref.geometry.morphAttributes.position!;
+      for (let v = 0; v < base.count; v += 7) {
+        let y = base.getY(v);
+        targets.forEach((t, i) => { y += m.morphTargetInfluences![i] * t.getY(v); });
+        expect(drawn.getY(v)).toBeCloseTo(y, 6);
+        checked++;
+      }
+    });
+    expect(checked).toBeGreaterThan(1000);
+  });
+
+  it('blends influences written another way (an AnimationMixer) on updateMorphs, and skips unchanged meshes', () => {
+    head.reset();
+    const p = head.meta.fdp['2.1'];
+    const mesh = head.object.getObjectByName(p.mesh) as Mesh;
+    const pos = mesh.geometry.attributes.position as BufferAttribute;
+    const v0 = pos.version;
+    head.updateMorphs();
+    expect(pos.version).toBe(v0); // nothing changed: no upload
+    const jaw = mesh.morphTargetDictionary!.fap3;
+    mesh.morphTargetInfluences![jaw] = 1;
+    head.updateMorphs();
+    expect(pos.version).toBeGreaterThan(v0);
+    expect(pos.getY(p.vertex)).toBeCloseTo(p.position[1] + head.morphTarget(p.mesh, 3)![3 * p.vertex + 1], 6);
+    head.reset();
+    expect(pos.getY(p.vertex)).toBeCloseTo(p.position[1], 6);
+  });
+});
+
+describe("morphs: 'gpu'", () => {
+  it('leaves the morph targets to three.js and moves the same feature points', async () => {
+    const gpu = await MpegHead.parse(bytes(), GLB, { morphs: 'gpu' });
+    if (!gpu.ok) throw new Error('load');
+    const p = head.meta.fdp['2.1'];
+    const mesh = gpu.value.object.getObjectByName(p.mesh) as Mesh;
+    expect(mesh.geometry.morphAttributes.position!.length).toBeGreaterThan(0);
+    expect(gpu.value.morphTarget(p.mesh, 3)).toEqual(head.morphTarget(p.mesh, 3));
+    const f = createFapFrame(); f[3] = 400;
+    gpu.value.applyFaps(f);
+    expect(mesh.morphTargetInfluences![mesh.morphTargetDictionary!.fap3]).toBeGreaterThan(0);
+    expect(mesh.geometry.attributes.position.getY(p.vertex)).toBeCloseTo(p.position[1], 6); // the buffer is not touched
+  });
+
+  it('refuses an unknown blending mode, naming the option', async () => {
+    const r = await MpegHead.parse(bytes(), GLB, { morphs: 'shader' as 'gpu' });
+    expect(r.ok).toBe(false);
+    if (!r.ok) { expect(r.errors[0].input).toBe(`${GLB}: options.morphs`); expect(r.errors[0].expected).toMatch(/'cpu' or 'gpu'/); }
   });
 });
 

@@ -8,22 +8,29 @@ interface BenchResult { firstFrameMs: number; fps: number; frames: number; apply
 
 async function main(): Promise<void> {
   const tStart = performance.now();
-  const loaded = await MpegHead.load('/models/head.glb');
+  const q = new URLSearchParams(location.search);
+  // baseline=1: the head as drawn before the software-WebGL work (three.js GPU morphs, PBR eyes and teeth), for ratios in the same run
+  const baseline = q.get('baseline') === '1';
+  const loaded = await MpegHead.load('/models/head.glb', { morphs: q.get('morphs') === 'gpu' || baseline ? 'gpu' : 'cpu' });
   const tLoaded = performance.now();
   if (!loaded.ok) throw new Error(loaded.errors[0].message);
-  const q = new URLSearchParams(location.search);
-  const view = new HeadView(document.getElementById('stage')!, loaded.value, 640, 480, { antialias: q.has('aa') ? q.get('aa') === '1' : undefined, preserveDrawingBuffer: q.get('preserve') === '1' });
-  const only = q.get('only');
-  if (only) loaded.value.object.traverse((o) => { if ((o as { isMesh?: boolean }).isMesh && !only.split(',').includes(o.name)) o.visible = false; });
-  if (q.get('lights') === '0') view.scene.children[0].visible = false;
-  if (q.get('mat')) {
+  if (baseline) {
     const T = await import('three');
-    const C = q.get('mat') === 'lambert' ? T.MeshLambertMaterial : q.get('mat') === 'phong' ? T.MeshPhongMaterial : T.MeshBasicMaterial;
-    loaded.value.object.traverse((o) => { const m = o as any; if (m.isMesh) m.material = new C({ vertexColors: true, side: m.material.side }); });
+    loaded.value.object.traverse((o) => {
+      const m = o as import('three').Mesh;
+      const name = (m.material as import('three').Material | undefined)?.name;
+      if (m.isMesh && name === 'eye') m.material = new T.MeshStandardMaterial({ vertexColors: true, name, roughness: 0.2 });
+      if (m.isMesh && name === 'teeth') m.material = new T.MeshStandardMaterial({ vertexColors: true, name, roughness: 0.32, side: T.DoubleSide });
+      // and the matte parts' colour encoded per pixel, as three.js does
+      const mat = m.material as import('three').ShaderMaterial;
+      if (m.isMesh && mat.isShaderMaterial) mat.onBeforeCompile = () => undefined;
+    });
   }
-  if (q.get('zoom')) { view.camera.zoom = Number(q.get('zoom')); view.camera.updateProjectionMatrix(); }
-  if (q.get('empty') === '1') loaded.value.object.visible = false;
-  if (q.get('morph') === '0') loaded.value.object.traverse((o) => { const m = o as unknown as { morphTargetInfluences?: number[]; isMesh?: boolean; geometry?: { morphAttributes: Record<string, unknown> } }; if (m.isMesh && m.geometry) { m.geometry.morphAttributes = {}; delete m.morphTargetInfluences; } });
+  const view = new HeadView(document.getElementById('stage')!, loaded.value, 640, 480, { antialias: q.has('aa') ? q.get('aa') === '1' : undefined, preserveDrawingBuffer: q.get('preserve') === '1' });
+  const only = q.get('only'); // only=<mesh names>: draw just these (cost per part)
+  if (only) loaded.value.object.traverse((o) => { if ((o as { isMesh?: boolean }).isMesh && !only.split(',').includes(o.name)) o.visible = false; });
+  if (q.get('zoom')) { view.camera.zoom = Number(q.get('zoom')); view.camera.updateProjectionMatrix(); } // zoom=0.1: the same vertices on few pixels
+  if (q.get('empty') === '1') loaded.value.object.visible = false; // the frame's fixed cost
   view.render();
   view.renderer.getContext().finish();
   const firstFrameMs = performance.now(); // since navigation start
@@ -32,6 +39,7 @@ async function main(): Promise<void> {
   const frames = keys.map((k) => { const r = visemeFapFrame(k); return r.ok ? r.value : createFapFrame(); });
   const mix = createFapFrame();
   const seconds = Number(new URLSearchParams(location.search).get('seconds') ?? 3);
+  document.title = 'loop';
   let n = 0, applyMs = 0;
   const t0 = performance.now();
   await new Promise<void>((done) => {
