@@ -68,7 +68,10 @@ function contour(v: DeformVertex): { inner: number; outer: number; up: number; l
     beyond = Math.max(0, -dy) - h;
   }
   if (t <= 1) {
-    const o = smoothstep(0, 1, t);
+    // at the corners the inner and outer contours meet (2.4 = 8.3 on this head): there each carries half, so
+    // stretch/raise of either contour moves the corner, and both together (as the core sends them) move it once
+    const corner = smoothstep(0.8, 1, Math.abs(s)) * (1 - smoothstep(0.5, 1, t));
+    const o = smoothstep(0, 1, t) * (1 - corner) + 0.5 * corner;
     return { inner: (1 - o) * lateralFade, outer: o * lateralFade, up, low };
   }
   const fall = bump(Math.min(1, beyond / span));

@@ -14,10 +14,10 @@ export function headSdf(p: V3): number {
   d = smin(d, sdCapsule(q, [0.006, 0.0165, 0.0795], [0.045, 0.0195, 0.0615], 0.0075), 0.012); // brow ridge
   d = smin(d, sdEllipsoid(p, [0, -0.03, 0.031], [0.057, 0.047, 0.056]), 0.02); // midface (rounder in plan, so the face turns at the cheekbones)
   d = smin(d, sdEllipsoid(q, [0.046, -0.0145, 0.05], [0.018, 0.0115, 0.019]), 0.012); // cheekbones
-  d = smin(d, sdEllipsoid(q, [0.04, -0.04, 0.037], [0.0195, 0.023, 0.023]), 0.022); // cheeks (buccal fullness, no hollow)
+  d = smin(d, sdEllipsoid(q, [0.041, -0.041, 0.034], [0.02, 0.024, 0.026]), 0.024); // cheeks (buccal fullness, no hollow)
   d = smin(d, sdEllipsoid(p, [0, -0.064, 0.0505], [0.033, 0.029, 0.0395]), 0.016); // muzzle (over the teeth arch)
-  d = smin(d, sdCapsule(q, [0.044, -0.064, -0.01], [0.016, -0.091, 0.057], 0.011), 0.032); // jaw line
-  d = smin(d, sdEllipsoid(p, [0, -0.0905, 0.0725], [0.0175, 0.0142, 0.016]), 0.011); // chin
+  d = smin(d, sdCapsule(q, [0.044, -0.064, -0.01], [0.02, -0.09, 0.055], 0.011), 0.032); // jaw line
+  d = smin(d, sdEllipsoid(p, [0, -0.0905, 0.072], [0.0205, 0.0142, 0.016]), 0.012); // chin
   // neck: elliptic cylinder (approximate distance), blended into the head
   const nx = p[0] / 0.052, nz = (p[2] + 0.02) / 0.056;
   const neck = Math.max((Math.hypot(nx, nz) - 1) * 0.06, p[1] - 0.0, -0.27 - p[1]);
@@ -30,6 +30,6 @@ export function headSdf(p: V3): number {
   nose = smin(nose, sdCapsule(p, [0, -0.034, 0.0995], [0, -0.04, 0.089], 0.0035), 0.004); // columella
   d = smin(d, nose, 0.007);
   // eye sockets (the eyeball and lids sit in them)
-  d = ssub(d, sdEllipsoid(q, [EYE.x + 0.001, EYE.y - 0.0015, 0.0745], [0.0175, 0.0108, 0.0102]), 0.019);
+  d = ssub(d, sdEllipsoid(q, [EYE.x + 0.001, EYE.y - 0.0025, 0.0745], [0.0175, 0.0102, 0.0102]), 0.019);
   return d;
 }

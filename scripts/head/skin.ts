@@ -83,7 +83,7 @@ function detail(p: V3): number {
   // only on the face: the lip rows' height also passes round the back of the neck
   const front = smoothstep(0.02, 0.05, p[2]);
   if (front === 0) return 0;
-  const taper = Math.max(0, 1 - ax * ax) ** 1.1;
+  const taper = Math.max(0, 1 - ax * ax) ** 1.3;
   if (dy >= 0) {
     const h = upperLipH(s);
     d += 0.0024 * taper * bump((dy - 0.45 * h) / (0.8 * h));
@@ -172,7 +172,7 @@ function colourAt(p: V3, base: V3): V3 {
   const blush = Math.exp(-(((Math.abs(x) - 0.044) / 0.02) ** 2) - (((p[1] + 0.028) / 0.022) ** 2)) * (p[2] > 0.02 ? 1 : 0);
   c = mix3(c, BLUSH, 0.45 * blush);
   const h = dy >= 0 ? upperLipH(s) : lowerLipH(s);
-  const lipness = (1 - smoothstep(h - 0.0009, h + 0.0006, Math.abs(dy))) * (1 - smoothstep(0.93, 1.04, ax)) * smoothstep(0.02, 0.05, p[2]);
+  const lipness = (1 - smoothstep(h - 0.0011, h + 0.0008, Math.abs(dy))) * (1 - smoothstep(0.93, 1.04, ax)) * smoothstep(0.02, 0.05, p[2]);
   c = mix3(c, LIP, lipness);
   c = mix3(c, LIP_INNER, lipness * Math.exp(-((dy / 0.0016) ** 2)));
   const nostril = bump(Math.hypot((Math.abs(x) - 0.0062) / 0.0042, (p[1] + 0.0385) / 0.0028, (p[2] - 0.0905) / 0.007));

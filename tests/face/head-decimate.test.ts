@@ -37,17 +37,23 @@ describe('static skin simplification', () => {
       expect(n1).toBeLessThanOrEqual(n0);
       // vertices kept are the original vertices unchanged (half-edge collapses never move a vertex)
       for (let v = 0; v < n0; v++) if (remap[v] >= 0) for (let k = 0; k < 3; k++) expect(mesh.positions[3 * remap[v] + k]).toBe(cap.positions[3 * v + k]);
-      // every triangle's centroid within the chord error of the sphere; normals outward
+      // every triangle's centroid within 1 mm of the sphere (or the input's own chord error, when coarser); normals outward
+      const dev = (P: Float32Array, I: number[], t: number) => {
+        const c = [0, 1, 2].map((k) => (P[3 * I[3 * t] + k] + P[3 * I[3 * t + 1] + k] + P[3 * I[3 * t + 2] + k]) / 3);
+        return r - Math.hypot(c[0], c[1], c[2]);
+      };
+      let devIn = 0;
+      for (let t = 0; t < cap.indices.length / 3; t++) devIn = Math.max(devIn, dev(cap.positions, cap.indices, t));
       const P = mesh.positions, I = mesh.indices;
       for (let t = 0; t < I.length / 3; t++) {
         const c = [0, 1, 2].map((k) => (P[3 * I[3 * t] + k] + P[3 * I[3 * t + 1] + k] + P[3 * I[3 * t + 2] + k]) / 3);
         const d = r - Math.hypot(c[0], c[1], c[2]);
         expect(d).toBeGreaterThanOrEqual(-1e-7);
-        expect(d).toBeLessThan(0.0015);
+        expect(d).toBeLessThanOrEqual(Math.max(devIn, 0.001));
         const nn = triNormal(P, I, t);
         expect(nn[0] * c[0] + nn[1] * c[1] + nn[2] * c[2]).toBeGreaterThan(0);
       }
-    }), { numRuns: 12 });
+    }), { numRuns: 16 });
   });
 
   it('simplifies a dense cap a lot and never moves or drops its open border', () => {
