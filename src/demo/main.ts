@@ -342,6 +342,8 @@ window.__labbra = {
     return face !== null;
   },
   mouthRect: () => face?.mouthRect() ?? null,
+  /** Draws the face again, so a canvas read in the same task sees it. */
+  renderFace: () => face?.render(),
   faceTiming: () => (face ? { ...face.timing } : null),
   /** The mouth region of the face canvas as 48×32 RGBA bytes (what a screenshot of the mouth shows). */
   mouthPixels: (): number[] | null => {
@@ -350,6 +352,7 @@ window.__labbra = {
     const r = face.mouthRect();
     const sx = canvas.width / canvas.clientWidth;
     const sy = canvas.height / canvas.clientHeight;
+    face.render(); // the drawing buffer is not preserved: draw and read in one task
     const small = document.createElement('canvas');
     small.width = 48;
     small.height = 32;

@@ -2,6 +2,7 @@
 export { MpegHead } from './mpeg-head.js';
 export type { MpegHeadOptions } from './mpeg-head.js';
 export { createThreePointLights } from './lights.js';
+export { isSoftwareWebGl } from './software-webgl.js';
 export { parseHeadMeta } from './fdp.js';
 export type { HeadMeta, FeaturePoint, MorphReference, Vec3 } from './fdp.js';
 export { fapuFromFdp } from './fapu.js';

@@ -5,11 +5,14 @@ import type { FapFrame } from '../core/fap.js';
 import { fail, ok, type Result } from '../core/result.js';
 import { createThreePointLights } from '../face/lights.js';
 import { MpegHead } from '../face/mpeg-head.js';
+import { isSoftwareWebGl } from '../face/software-webgl.js';
 
 export interface FaceView {
   readonly head: MpegHead;
   /** Shows the frame and renders (called once per animation frame by the render loop). */
   applyFaps(frame: FapFrame): void;
+  /** Renders the current face again: read the canvas's pixels (drawImage) in the same task, the drawing buffer is not preserved. */
+  render(): void;
   closeUp(): void;
   wholeFace(): void;
   resize(): void;
@@ -27,7 +30,8 @@ const mid = (a: readonly number[] | undefined, b: readonly number[] | undefined,
 export async function createFaceView(canvas: HTMLCanvasElement, modelUrl: string): Promise<Result<FaceView>> {
   let renderer: WebGLRenderer;
   try {
-    renderer = new WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    // no MSAA on software WebGL (it halves the frame rate there); pixels are read right after a render, so no preserved buffer
+    renderer = new WebGLRenderer({ canvas, antialias: !isSoftwareWebGl() });
   } catch (error) {
     return fail({ code: 'face.webgl', input: 'canvas', message: `WebGL is not available: ${String(error)}`, expected: 'a browser with WebGL enabled' });
   }
@@ -84,6 +88,7 @@ export async function createFaceView(canvas: HTMLCanvasElement, modelUrl: string
       timing.apply = t1 - t0;
       timing.render = performance.now() - t1;
     },
+    render: () => renderer.render(scene, camera),
     closeUp: () => look(new Vector3(mouth.x, mouth.y, mouth.z - 0.02), 0.2),
     wholeFace: () => look(faceCentre, 0.62),
     resize,

@@ -14,6 +14,7 @@ const e2e = useE2e();
 /** The upper half of the face canvas (eyes and brows) as 64×32 RGBA bytes. */
 const upperFace = (page: Page): Promise<number[]> =>
   page.evaluate(`(() => {
+    ${hook}.renderFace();
     const c = document.getElementById('face');
     const s = document.createElement('canvas');
     s.width = 64; s.height = 32;

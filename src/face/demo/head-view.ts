@@ -2,16 +2,9 @@
 import { Color, PerspectiveCamera, Scene, SRGBColorSpace, WebGLRenderer } from 'three';
 import { createThreePointLights } from '../lights.js';
 import type { MpegHead } from '../mpeg-head.js';
+import { isSoftwareWebGl } from '../software-webgl.js';
 
-/** True when WebGL runs in software (SwiftShader, llvmpipe): MSAA then costs more than half the frame rate. */
-export function isSoftwareWebGl(): boolean {
-  const gl = document.createElement('canvas').getContext('webgl2');
-  if (!gl) return false;
-  const info = gl.getExtension('WEBGL_debug_renderer_info');
-  const name = String(info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : gl.getParameter(gl.RENDERER));
-  gl.getExtension('WEBGL_lose_context')?.loseContext();
-  return /swiftshader|llvmpipe|software/i.test(name);
-}
+export { isSoftwareWebGl };
 
 export type HeadViewName = 'front' | 'three-quarter' | 'mouth' | 'mouth-side' | 'mouth-3q' | 'eyes' | 'eyes-3q';
 
