@@ -23,7 +23,7 @@ export function headSdf(p: V3): number {
   const neck = Math.max((Math.hypot(nx, nz) - 1) * 0.06, p[1] - 0.0, -0.27 - p[1]);
   d = smin(d, neck, 0.022);
   // nose
-  let nose = sdCapsule(p, [0, 0.005, 0.08], [0, -0.025, 0.1015], 0.0057);
+  let nose = smin(sdCapsule(p, [0, 0.005, 0.0795], [0, -0.011, 0.0905], 0.0045), sdCapsule(p, [0, -0.011, 0.0905], [0, -0.025, 0.1015], 0.0057), 0.006); // dorsum, narrower at the root
   nose = smin(nose, sdSphere(p, [0, -0.0285, 0.1005], 0.0085), 0.006);
   nose = smin(nose, sdCapsule(p, [0, -0.012, 0.082], [0, -0.03, 0.0935], 0.0075), 0.006); // lower nose body (joins the tip to the face)
   nose = smin(nose, sdSphere(q, [0.0112, -0.0338, 0.0855], 0.0068), 0.006);

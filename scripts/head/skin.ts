@@ -179,7 +179,7 @@ function colourAt(p: V3, base: V3): V3 {
   c = mix3(c, NOSTRIL, Math.min(1, 1.6 * nostril));
   // slight shadow tone under the eyes
   const under = Math.exp(-(((Math.abs(x) - EYE.x) / 0.012) ** 2) - (((p[1] + 0.012) / 0.005) ** 2));
-  c = mix3(c, [0.82, 0.6, 0.54], 0.3 * under);
+  c = mix3(c, [0.82, 0.6, 0.54], 0.18 * under);
   return c;
 }
 
@@ -235,6 +235,34 @@ export function buildSkin(): SkinResult {
     }
     delta.push(((a + b) / 2 - thetas[slitRow]) * win);
   }
+  // per-column offsets so one row follows each vermilion border exactly (vertex colours then give a smooth
+  // border instead of one stepped at every column); they fade out toward the corners, where the lips thin out
+  const borderRow = (h0: number, sign: 1 | -1): { row: number; off: number[]; width: number } => {
+    const target = Math.PI / 2 + Math.atan2(CENTRE[1] - (mouthLineY(0) + sign * h0), 0.09);
+    let row = 0;
+    for (let i = 0; i < thetas.length; i++) if (Math.abs(thetas[i] - target) < Math.abs(thetas[row] - target)) row = i;
+    const k = bump((thetas[row] - thetas[slitRow]) / 0.38);
+    const off: number[] = [];
+    for (let j = 0; j < SKIN_COLS; j++) {
+      const phi = columnPhi(j);
+      const rs = sphereRay(thetas[slitRow] + delta[j], phi);
+      const xs = castRay(rs.o, rs.d, headSdf)[0];
+      const win = (1 - smoothstep(0.97, 1.15, Math.abs(xs) / MOUTH_W)) * (1 - smoothstep(0.4, 0.7, Math.abs(phi)));
+      if (win <= 0) { off.push(0); continue; }
+      let a = -0.1, b = 0.1;
+      for (let it = 0; it < 28; it++) {
+        const m = (a + b) / 2;
+        const r = sphereRay(thetas[row] + delta[j] * k + m, phi);
+        const p = castRay(r.o, r.d, headSdf);
+        const h = sign > 0 ? upperLipH(p[0] / MOUTH_W) : lowerLipH(p[0] / MOUTH_W);
+        const above = p[1] - mouthLineY(p[0]) - sign * h;
+        if (above > 0) a = m; else b = m;
+      }
+      off.push(((a + b) / 2) * win);
+    }
+    return { row, off, width: Math.abs(thetas[row] - thetas[slitRow]) };
+  };
+  const borders = [borderRow(UPPER_LIP_H, 1), borderRow(LOWER_LIP_H, -1)];
   const grid: number[][] = [];
   const slitUpper: number[] = [], slitLower: number[] = [];
   const rowCount = SPHERE_ROWS + NECK_ROWS;
@@ -247,7 +275,9 @@ export function buildSkin(): SkinResult {
       let ray: Ray;
       if (i < SPHERE_ROWS) {
         const k = bump((thetas[i] - thetas[slitRow]) / 0.38);
-        ray = sphereRay(thetas[i] + delta[j] * k, phi);
+        let th = thetas[i] + delta[j] * k;
+        for (const bd of borders) th += bd.off[j] * bump((thetas[i] - thetas[bd.row]) / bd.width);
+        ray = sphereRay(th, phi);
       } else ray = neckRay((i - SPHERE_ROWS + 1) / NECK_ROWS, phi);
       const base = castRay(ray.o, ray.d, headSdf);
       const disp = i < SPHERE_ROWS ? detail(base) : 0;
