@@ -18,6 +18,8 @@ describe('demo page', () => {
     const page = await e2e.page(1200, 1150);
     const w = watch(page);
     await openDemo(e2e, page);
+    // software WebGL (SwiftShader here): the face draws without MSAA, which would halve its frame rate
+    expect(await page.evaluate(`document.getElementById('face').getContext('webgl2').getContextAttributes().antialias`)).toBe(false);
     await page.click('#close-up');
     await page.waitForTimeout(500);
     const rest = await mouth(page);
