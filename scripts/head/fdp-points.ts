@@ -99,8 +99,10 @@ export function pickFeaturePoints(q: PartsForFdp): Record<string, FeaturePoint> 
   put('8.9', skin, lip(0.24 * MOUTH_W, MOUTH_Y + upperLipH(0.24)));
   put('8.10', skin, lip(-0.24 * MOUTH_W, MOUTH_Y + upperLipH(0.24)));
   // group 9: nose
-  put('9.1', skin, extreme(skin, (p) => (Math.abs(p[1] + 0.034) < 0.0025 && p[2] > 0.07 ? p[0] : -Infinity)));
-  put('9.2', skin, extreme(skin, (p) => (Math.abs(p[1] + 0.034) < 0.0025 && p[2] > 0.07 ? -p[0] : -Infinity)));
+  // nose wings: the skin vertex nearest the side of each ala (the ala sphere of head-sdf.ts, centre x 11.2 mm,
+  // radius 6.8 mm); a widest-point search at the wings' height picked the cheek beyond the alar groove
+  put('9.1', skin, nearest(skin, [0.0185, -0.0338, 0.0858]));
+  put('9.2', skin, nearest(skin, [-0.0185, -0.0338, 0.0858]));
   put('9.3', skin, extreme(skin, (p) => (Math.abs(p[0]) < 0.002 ? p[2] : -Infinity)));
   put('9.6', skin, nearest(skin, [0.0075, 0.0, 0], [1, 1, 0], (p) => p[2] > 0.06));
   put('9.7', skin, nearest(skin, [-0.0075, 0.0, 0], [1, 1, 0], (p) => p[2] > 0.06));
