@@ -103,6 +103,22 @@ function simplifyStatic(piece: MeshData, fdpVertices: number[]): MeshData {
   return { ...mesh, remap: piece.remap.map((v) => (v < 0 ? -1 : remap[v])) };
 }
 
+/**
+ * The jaw/cheek skin piece away from the face proper (more than 57° round from the front, toward the ears, and
+ * under the jaw behind the chin) simplified like the static skin, and only where every FAP target moves a vertex
+ * within 0.1 mm of the vertex it joins (so the deformed surface stays as close as the rest one).
+ */
+function simplifyFaceSides(piece: MeshData, fdpVertices: number[]): MeshData {
+  const locked = new Set(fdpVertices.map((v) => piece.remap[v]).filter((v) => v >= 0));
+  const P = piece.positions;
+  const movable = (v: number): boolean => {
+    const x = P[3 * v], y = P[3 * v + 1], z = P[3 * v + 2];
+    return Math.atan2(Math.abs(x), z) > 0.9 || (y < -0.105 && z < 0.06);
+  };
+  const { mesh, remap } = decimate(piece, { maxError: 0.0002, maxColour: 0.02, minNormalDot: 0.975, locked, morphTolerance: 0.0002, movable });
+  return { ...mesh, remap: piece.remap.map((v) => (v < 0 ? -1 : remap[v])) };
+}
+
 function spine(c: V3): V3 {
   return [0, Math.min(CENTRE[1], Math.max(-0.25, c[1])), c[1] < CENTRE[1] ? -0.015 : CENTRE[2]];
 }
@@ -185,7 +201,7 @@ export async function buildHead(): Promise<{ glb: Uint8Array; fdpJson: string; s
     let pieces: MeshData[] = part.kind === 'skin'
       ? splitByMorphs(base, [{ suffix: '_lips', faps: (f) => LIP_FAPS.has(f) }, { suffix: '_face', faps: (f) => !UPPER_FAPS.has(f) }, { suffix: '_brow', faps: (f) => UPPER_FAPS.has(f) }])
       : [{ ...base, remap: Int32Array.from({ length: n }, (_, i) => i) }];
-    if (part.kind === 'skin') pieces = pieces.map((piece) => (piece.morphs.length ? piece : simplifyStatic(piece, skinFdpVertices)));
+    if (part.kind === 'skin') pieces = pieces.map((piece) => (piece.name === 'skin' ? simplifyStatic(piece, skinFdpVertices) : piece.name === 'skin_face' ? simplifyFaceSides(piece, skinFdpVertices) : piece));
     let mat = materials.get(part.material);
     if (!mat) {
       mat = new THREE.MeshStandardMaterial({ name: part.material, vertexColors: true, metalness: 0, roughness: MATERIALS[part.material].roughness });

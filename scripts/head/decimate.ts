@@ -10,6 +10,11 @@ export interface DecimateOptions {
   minNormalDot: number;
   /** Vertices (of this mesh) that must stay: feature points; the mesh's open borders are kept anyway. */
   locked: Set<number>;
+  /** For a mesh with morph targets: the largest difference (m) between a collapsed vertex's displacement and its
+   * target's, in every target (so the deformed surface stays as close as the rest one). Required then. */
+  morphTolerance?: number;
+  /** Which vertices may be collapsed at all (default: every one not locked). */
+  movable?: (v: number) => boolean;
 }
 
 /**
@@ -19,7 +24,7 @@ export interface DecimateOptions {
  * collapsing the cheapest independent candidates. Returns the new mesh and old → new vertex indices (−1: gone).
  */
 export function decimate(mesh: Omit<MeshData, 'remap'>, o: DecimateOptions): { mesh: Omit<MeshData, 'remap'>; remap: Int32Array } {
-  if (mesh.morphs.length) throw new Error(`decimate: ${mesh.name} has morph targets; only static meshes are simplified`);
+  if (mesh.morphs.length && o.morphTolerance === undefined) throw new Error(`decimate: ${mesh.name} has morph targets; give morphTolerance to simplify it`);
   const P = mesh.positions, N = mesh.normals, C = mesh.colors;
   const n = P.length / 3;
   const tris = mesh.indices.slice();
@@ -43,6 +48,14 @@ export function decimate(mesh: Omit<MeshData, 'remap'>, o: DecimateOptions): { m
   }
   for (const [k, u] of edgeUse) if (u !== 2) { locked[Math.floor(k / n)] = 1; locked[k % n] = 1; }
   for (const v of o.locked) locked[v] = 1;
+  if (o.movable) for (let v = 0; v < n; v++) if (!o.movable(v)) locked[v] = 1;
+  const morphClose = (v: number, u: number): boolean => {
+    for (const m of mesh.morphs) {
+      const d = m.data;
+      if (Math.abs(d[3 * v] - d[3 * u]) > o.morphTolerance! || Math.abs(d[3 * v + 1] - d[3 * u + 1]) > o.morphTolerance! || Math.abs(d[3 * v + 2] - d[3 * u + 2]) > o.morphTolerance!) return false;
+    }
+    return true;
+  };
   const target = new Int32Array(n).fill(-1);
   const neighbours = (v: number): number[] => {
     const s = new Set<number>();
@@ -57,6 +70,7 @@ export function decimate(mesh: Omit<MeshData, 'remap'>, o: DecimateOptions): { m
       for (const u of neighbours(v)) {
         if (C.length && Math.max(Math.abs(C[3 * v] - C[3 * u]), Math.abs(C[3 * v + 1] - C[3 * u + 1]), Math.abs(C[3 * v + 2] - C[3 * u + 2])) > o.maxColour) continue;
         if (N[3 * v] * N[3 * u] + N[3 * v + 1] * N[3 * u + 1] + N[3 * v + 2] * N[3 * u + 2] < o.minNormalDot) continue;
+        if (mesh.morphs.length && !morphClose(v, u)) continue;
         const e = evalQ(Q, v, P[3 * u], P[3 * u + 1], P[3 * u + 2]) / Math.max(1, count[v]);
         if (e < bestCost) { bestCost = e; best = u; }
       }
@@ -121,7 +135,8 @@ export function decimate(mesh: Omit<MeshData, 'remap'>, o: DecimateOptions): { m
     order.forEach((v, i) => { a[3 * i] = src[3 * v]; a[3 * i + 1] = src[3 * v + 1]; a[3 * i + 2] = src[3 * v + 2]; });
     return a;
   };
-  return { mesh: { name: mesh.name, positions: pick(P), colors: pick(C), normals: pick(N), indices, morphs: [] }, remap };
+  const morphs = mesh.morphs.map((m) => ({ fap: m.fap, data: pick(m.data) }));
+  return { mesh: { name: mesh.name, positions: pick(P), colors: pick(C), normals: pick(N), indices, morphs }, remap };
 }
 
 function normal(P: Float32Array, a: number, b: number, c: number): [number, number, number] | null {

@@ -90,8 +90,36 @@ describe('static skin simplification', () => {
     expect(a.mesh.indices).toEqual(b.mesh.indices);
   });
 
-  it('refuses a mesh with morph targets (its vertices move; only static skin is simplified)', () => {
+  it('refuses a mesh with morph targets unless told how far their displacements may differ', () => {
     const cap = { ...sphereCap(0.1, 6, 12, 1.0), morphs: [{ fap: 3, data: new Float32Array(3 * 73) }] };
-    expect(() => decimate(cap, opts)).toThrow(/cap has morph targets/);
+    expect(() => decimate(cap, opts)).toThrow(/cap has morph targets; give morphTolerance/);
+  });
+
+  it('with morph targets: collapses where every target moves neighbours alike, keeps vertices a target moves differently, carries the targets along', () => {
+    const base = sphereCap(0.1, 30, 60, 1.0);
+    const n = base.positions.length / 3;
+    const shift = new Float32Array(3 * n), bumpy = new Float32Array(3 * n);
+    for (let v = 0; v < n; v++) {
+      shift[3 * v + 1] = -0.01; // a rigid drop (like open_jaw on the chin): no reason to keep anything
+      const x = base.positions[3 * v], z = base.positions[3 * v + 2];
+      if (x > 0.03) bumpy[3 * v + 2] = 0.01 * Math.sin(x * 900) * Math.cos(z * 700); // a target rippling one side
+    }
+    const mesh = { ...base, morphs: [{ fap: 3, data: shift }, { fap: 39, data: bumpy }] };
+    const { mesh: out, remap } = decimate(mesh, { ...opts, morphTolerance: 0.0001 });
+    expect(out.morphs.map((m) => m.fap)).toEqual([3, 39]);
+    let keptRipple = 0, ripple = 0, keptCalm = 0, calm = 0;
+    for (let v = 0; v < n; v++) {
+      const x = base.positions[3 * v];
+      if (x > 0.035) { ripple++; if (remap[v] >= 0) keptRipple++; } else if (x < -0.01) { calm++; if (remap[v] >= 0) keptCalm++; }
+      if (remap[v] >= 0) for (let k = 0; k < 3; k++) {
+        expect(out.morphs[0].data[3 * remap[v] + k]).toBe(shift[3 * v + k]);
+        expect(out.morphs[1].data[3 * remap[v] + k]).toBe(bumpy[3 * v + k]);
+      }
+    }
+    expect(keptRipple / ripple).toBeGreaterThan(0.9);
+    expect(keptCalm / calm).toBeLessThan(0.6);
+    // movable() confines the simplification
+    const confined = decimate(mesh, { ...opts, morphTolerance: 0.0001, movable: (v) => base.positions[3 * v] < -0.05 });
+    for (let v = 0; v < n; v++) if (base.positions[3 * v] >= -0.05) expect(confined.remap[v]).toBeGreaterThanOrEqual(0);
   });
 });

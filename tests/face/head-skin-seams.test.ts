@@ -1,4 +1,4 @@
-// The committed head's skin (split by FAPs into four meshes, the static one simplified) is closed wherever it can be seen: its only open borders are the lip slit, the neck's cut end and the patch left out under the hair cap.
+// The committed head's skin (split by FAPs into four meshes, the static one and the sides of the jaw/cheek one simplified) is closed wherever it can be seen: its only open borders are the lip slit, the neck's cut end and the patch left out under the hair cap.
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { BufferAttribute, Mesh, Object3D } from 'three';
