@@ -30,6 +30,6 @@ export function headSdf(p: V3): number {
   nose = smin(nose, sdCapsule(p, [0, -0.034, 0.0995], [0, -0.04, 0.089], 0.0035), 0.004); // columella
   d = smin(d, nose, 0.007);
   // eye sockets (the eyeball and lids sit in them)
-  d = ssub(d, sdEllipsoid(q, [EYE.x + 0.001, EYE.y - 0.0025, 0.0745], [0.0175, 0.0102, 0.0102]), 0.019);
+  d = ssub(d, sdEllipsoid(q, [EYE.x + 0.0015, EYE.y - 0.003, 0.0738], [0.0172, 0.0098, 0.0098]), 0.019);
   return d;
 }
