@@ -1,4 +1,4 @@
-// `npm run bench` part: MpegHead.applyFaps per frame in Node (three's morph-influence update, lip contact, eyeballs); goal ≤ 20 µs median.
+// `npm run bench` part: MpegHead.applyFaps per frame in Node (FAPs → morph influences, lip contact, eyeballs; goal ≤ 20 µs median), and the CPU morph blend that rendering then does (updateMorphs).
 import { readFileSync } from 'node:fs';
 import { createFapFrame } from '../src/core/fap.js';
 import { visemeFapFrame } from '../src/core/viseme-frame.js';
@@ -26,4 +26,19 @@ for (const kind of ['visemes', 'all-faps']) {
   }
   runs.sort((a, b) => a - b);
   console.log(`bench: head applyFaps (${kind}) median ${runs[4].toFixed(5)} ms`);
+  // the blend of those influences into the vertex buffers: render work (what three's morph shader would do per vertex), once per drawn frame
+  const blend: number[] = [];
+  const m = 2000;
+  for (let run = 0; run < 9; run++) {
+    let t = 0;
+    for (let i = 0; i < m; i++) {
+      head.applyFaps(fs[i % fs.length]);
+      const t0 = performance.now();
+      head.updateMorphs();
+      t += performance.now() - t0;
+    }
+    blend.push(t / m);
+  }
+  blend.sort((a, b) => a - b);
+  console.log(`bench: head morph blend on the CPU per drawn frame (${kind}, part of rendering) median ${blend[4].toFixed(4)} ms`);
 }

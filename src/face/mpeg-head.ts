@@ -70,6 +70,7 @@ export class MpegHead {
   private readonly map: MorphMap;
   private readonly lipPairs: LipPair[];
   private readonly blends: MorphBlend[];
+  private readonly scenes = new WeakSet<Object3D>();
   private readonly work: FapFrame = createFapFrame();
   private readonly eyeL: Object3D | undefined;
   private readonly eyeR: Object3D | undefined;
@@ -83,6 +84,13 @@ export class MpegHead {
     this.lipPairs = buildLipPairs(map, meta);
     // after the lip pairs have read the morph targets: they move to the CPU (cheaper than the shader on software WebGL)
     this.blends = options.morphs === 'gpu' ? [] : map.meshes.map(createMorphBlend).filter((b): b is MorphBlend => b !== undefined);
+    // the first draw in a scene attaches the blend to it; drawn under a root that is not a Scene (whose hook three.js never calls), blend here, a frame late
+    const firstDraw = (_r: unknown, scene: Object3D) => {
+      if ((scene as { isScene?: boolean }).isScene && this.scenes.has(scene)) return;
+      this.attachTo(scene);
+      this.updateMorphs();
+    };
+    for (const b of this.blends) b.mesh.onBeforeRender = firstDraw;
     [this.eyeL, this.eyeR] = eyes;
     const s = new Set(map.faps);
     if (this.eyeL) { s.add(23); s.add(25); }
@@ -159,19 +167,37 @@ export class MpegHead {
     w.set(frame);
     resolveLipContact(this.lipPairs, w);
     applyMorphMap(this.map, w);
-    this.updateMorphs();
     // eyeballs 23–26: yaw positive = toward the face's left (+x), pitch positive = down
     if (this.eyeL) this.eyeL.rotation.set(w[25] * AU, w[23] * AU, 0);
     if (this.eyeR) this.eyeR.rotation.set(w[26] * AU, w[24] * AU, 0);
   }
 
   /**
-   * Blends the meshes' `morphTargetInfluences` into their vertex buffers. `applyFaps` and `reset` do it; call it
-   * yourself, before rendering, after writing influences another way (an AnimationMixer playing
-   * `tracksToHeadAnimationClip`). Only meshes whose influences changed are touched; no allocation.
+   * Blends the meshes' `morphTargetInfluences` (written by `applyFaps`, `reset` or an AnimationMixer) into their
+   * vertex buffers: the CPU's share of rendering, as the morph shader's would be. It runs by itself before each
+   * render of a three.js Scene holding the head (see `attachTo`); call it yourself only to read the blended
+   * positions outside rendering. Only meshes whose influences changed are touched; no allocation.
    */
   updateMorphs(): void {
     for (let i = 0; i < this.blends.length; i++) blendMorphs(this.blends[i]);
+  }
+
+  /**
+   * Chains `updateMorphs` in front of `scene.onBeforeRender`, so every render of `scene` draws the current
+   * influences (three.js uploads vertex buffers before any object's own render hook runs). Done automatically the
+   * first time the head is drawn in a scene — that first frame shows the previous influences — so call this
+   * yourself only to have the very first frame right. Once per scene; a no-op for `morphs: 'gpu'`.
+   */
+  attachTo(scene: Object3D): void {
+    if (this.blends.length === 0 || this.scenes.has(scene)) return;
+    this.scenes.add(scene);
+    const before = scene.onBeforeRender;
+    const head = this;
+    type Hook = Object3D['onBeforeRender'];
+    scene.onBeforeRender = function (this: Object3D, a: Parameters<Hook>[0], b: Parameters<Hook>[1], c: Parameters<Hook>[2], d: Parameters<Hook>[3], e: Parameters<Hook>[4], f: Parameters<Hook>[5]) {
+      head.updateMorphs();
+      before.call(this, a, b, c, d, e, f); // (no rest parameters: nothing allocated per frame)
+    };
   }
 
   /** The position deltas (3 per vertex, model units) of the morph target of `fap` on mesh `meshName`, or undefined. */
@@ -189,7 +215,6 @@ export class MpegHead {
   reset(): void {
     this.work.fill(0);
     applyMorphMap(this.map, this.work);
-    this.updateMorphs();
     this.eyeL?.rotation.set(0, 0, 0);
     this.eyeR?.rotation.set(0, 0, 0);
   }

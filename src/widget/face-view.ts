@@ -46,6 +46,7 @@ export async function createFaceView(canvas: HTMLCanvasElement, modelUrl: string
   const scene = new Scene();
   scene.background = new Color(0xe9ecef);
   scene.add(createThreePointLights(), head.object);
+  head.attachTo(scene); // blend the morphs before every render, the first one included
   const camera = new PerspectiveCamera(30, 1, 0.01, 10);
   const controls = new OrbitControls(camera, canvas);
   controls.enableDamping = true;

@@ -2,7 +2,7 @@
 import { readFileSync, statSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import type { BufferAttribute, Mesh } from 'three';
+import { PerspectiveCamera, Scene, type BufferAttribute, type Mesh } from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { createFapFrame } from '../../src/core/fap.js';
 import { visemeFapFrame } from '../../src/core/viseme-frame.js';
@@ -20,6 +20,7 @@ function bytes(): ArrayBuffer {
 
 /** Position of FDP `name` as drawn: the mesh's (CPU-blended) position buffer (metres). */
 function morphed(name: string): [number, number, number] {
+  head.updateMorphs(); // what the next render would draw
   const p = head.meta.fdp[name];
   const pos = (head.object.getObjectByName(p.mesh) as Mesh).geometry.attributes.position;
   return [pos.getX(p.vertex), pos.getY(p.vertex), pos.getZ(p.vertex)];
@@ -146,6 +147,7 @@ describe('morph targets blended on the CPU', () => {
     const f = visemeFapFrame('u1');
     if (!f.ok) throw new Error('u1');
     head.applyFaps(f.value);
+    head.updateMorphs();
     let checked = 0;
     head.object.traverse((o) => {
       const m = o as Mesh;
@@ -166,6 +168,7 @@ describe('morph targets blended on the CPU', () => {
 
   it('blends influences written another way (an AnimationMixer) on updateMorphs, and skips unchanged meshes', () => {
     head.reset();
+    head.updateMorphs();
     const p = head.meta.fdp['2.1'];
     const mesh = head.object.getObjectByName(p.mesh) as Mesh;
     const pos = mesh.geometry.attributes.position as BufferAttribute;
@@ -178,7 +181,38 @@ describe('morph targets blended on the CPU', () => {
     expect(pos.version).toBeGreaterThan(v0);
     expect(pos.getY(p.vertex)).toBeCloseTo(p.position[1] + head.morphTarget(p.mesh, 3)![3 * p.vertex + 1], 6);
     head.reset();
+    head.updateMorphs();
     expect(pos.getY(p.vertex)).toBeCloseTo(p.position[1], 6);
+  });
+
+  it('applyFaps only writes influences (O(FAPs)); the blend runs before each render of the scene the head is drawn in', () => {
+    const scene = new Scene();
+    let userHook = 0;
+    scene.onBeforeRender = () => { userHook++; };
+    scene.add(head.object);
+    const p = head.meta.fdp['2.1'];
+    const mesh = head.object.getObjectByName(p.mesh) as Mesh;
+    const pos = mesh.geometry.attributes.position as BufferAttribute;
+    head.reset(); head.updateMorphs();
+    const f = createFapFrame(); f[3] = 600;
+    head.applyFaps(f);
+    expect(pos.getY(p.vertex)).toBeCloseTo(p.position[1], 6); // not blended yet
+    // what WebGLRenderer does: scene hook, (uploads), then each object's hook
+    const camera = new PerspectiveCamera();
+    const draw = () => {
+      scene.onBeforeRender(undefined as never, scene, camera, null as never, null as never, null as never);
+      mesh.onBeforeRender(undefined as never, scene, camera, mesh.geometry, mesh.material as never, null as never);
+    };
+    draw(); // first draw: the mesh hook attaches the blend to the scene and blends (this frame shows the old buffers)
+    expect(pos.getY(p.vertex)).toBeLessThan(p.position[1] - 0.005);
+    f[3] = 0; head.applyFaps(f);
+    scene.onBeforeRender(undefined as never, scene, camera, null as never, null as never, null as never); // from now on, before the uploads
+    expect(pos.getY(p.vertex)).toBeCloseTo(p.position[1], 6);
+    expect(userHook).toBe(2); // the scene's own hook still runs
+    head.attachTo(scene); // once per scene
+    draw();
+    expect(userHook).toBe(3);
+    scene.remove(head.object);
   });
 });
 

@@ -23,6 +23,7 @@ export class HeadView {
     this.camera.aspect = width / height;
     this.scene.background = new Color(0xc7d0d8);
     this.scene.add(createThreePointLights(), head.object);
+    head.attachTo(this.scene); // blend the morphs before every render, the first one included
     this.setView('front');
   }
 
