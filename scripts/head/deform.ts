@@ -46,6 +46,41 @@ function lateral(s: number): { mid: number; lm: number; rm: number; cl: number; 
   return { mid, lm: s > 0 ? m : 0, rm: s < 0 ? m : 0, cl: s > 0 ? corner : 0, cr: s < 0 ? corner : 0 };
 }
 
+/**
+ * Opening profile along the mouth line (FDP 2.2 → 2.6 → 2.4): how much of the lips' vertical opening (jaw and
+ * inner/outer lip FAPs) a lip vertex at s = x / half mouth width takes. 1 from the midline to the middle points
+ * 2.6–2.9 (s = 0.5), so each of those FDPs moves by its FAP, then falling as 1 − u² to 0 at the corners 2.4/2.5,
+ * where upper and lower lip meet: the open mouth is a lens, not a box.
+ */
+export function openingProfile(s: number): number {
+  const a = Math.abs(s);
+  if (a <= 0.5) return 1;
+  if (a >= 1) return 0;
+  const u = (a - 0.5) / 0.5;
+  return 1 - u * u;
+}
+
+/** Share of the jaw's drop the sealed lip corners (and the lips right beside them) follow. */
+export const CORNER_JAW = 0.06;
+
+/**
+ * Corner seal of a vertex: 0 where the lips open freely, 1 at the corners on the contact line. It grows toward
+ * the corners as the opening profile falls, fades with distance from the contact line (over the lip and the skin
+ * next to it, so the lip stretches smoothly instead of folding) and beyond the corners into the cheek.
+ */
+export function cornerSeal(v: DeformVertex): number {
+  const [x, y, z] = v.p;
+  const s = x / MOUTH_W;
+  const lateral = (1 - openingProfile(s)) * (1 - smoothstep(1, 1.7, Math.abs(s)));
+  if (lateral === 0) return 0;
+  const dy = y - mouthLineY(x);
+  switch (v.part) {
+    case 'lining_upper': case 'lining_lower': return lateral * (1 - smoothstep(0.004, 0.013, Math.abs(dy)));
+    case 'skin': return z < 0.02 ? 0 : lateral * bump(dy / (dy >= 0 ? 0.009 : 0.013));
+    default: return 0;
+  }
+}
+
 /** Inner / outer contour shares of a lip vertex, with bounded fall-off toward the nose and chin. */
 function contour(v: DeformVertex): { inner: number; outer: number; up: number; low: number } {
   const [x, y, z] = v.p;
@@ -85,17 +120,22 @@ function rotateX(p: V3, cy: number, cz: number, a: number): V3 {
 
 /** How much of the jaw's motion a vertex follows (open_jaw carries chin, lower teeth, lower lip, tongue). */
 export function jawWeight(v: DeformVertex): number {
-  switch (v.part) {
-    case 'teeth_lower': case 'tongue': case 'lining_lower': return 1;
-    case 'cavity': return v.lower;
-    case 'skin': {
-      const [, y, z] = v.p;
-      const neck = z > 0.055 ? 1 : smoothstep(-0.14, -0.112, y);
-      const back = smoothstep(-0.035, 0.01, z);
-      return v.lower * neck * back;
+  const free = ((): number => {
+    switch (v.part) {
+      case 'teeth_lower': case 'tongue': case 'lining_lower': return 1;
+      case 'cavity': return v.lower;
+      case 'skin': {
+        const [, y, z] = v.p;
+        const neck = z > 0.055 ? 1 : smoothstep(-0.14, -0.112, y);
+        const back = smoothstep(-0.035, 0.01, z);
+        return v.lower * neck * back;
+      }
+      default: return 0;
     }
-    default: return 0;
-  }
+  })();
+  // toward the sealed corners both lips follow the jaw alike (CORNER_JAW), so they meet there
+  const seal = cornerSeal(v);
+  return free + (CORNER_JAW - free) * seal;
 }
 
 /** The jaw's opening angle that lowers FDP 2.1 by `ref` metres. */
@@ -161,13 +201,14 @@ export function fapDisplacement(fap: number, ref: number, v: DeformVertex, a: De
     const n = outerFap ? fap - 47 : fap; // 51 → 4 … 60 → 13
     const share = outerFap ? c.outer : c.inner;
     const bow = 1; // outward along the face for stretch
+    const open = 1 - cornerSeal(v); // the lips' vertical FAPs fade toward the sealed corners (2.4/2.5 move by 12/13)
     switch (n) {
-      case 4: set(c.up * share * lat.mid, 0, -1, 0); return;
-      case 5: set(c.low * share * lat.mid, 0, 1, 0); return;
-      case 8: set(c.up * share * lat.lm, 0, -1, 0); return;
-      case 9: set(c.up * share * lat.rm, 0, -1, 0); return;
-      case 10: set(c.low * share * lat.lm, 0, 1, 0); return;
-      case 11: set(c.low * share * lat.rm, 0, 1, 0); return;
+      case 4: set(c.up * share * lat.mid * open, 0, -1, 0); return;
+      case 5: set(c.low * share * lat.mid * open, 0, 1, 0); return;
+      case 8: set(c.up * share * lat.lm * open, 0, -1, 0); return;
+      case 9: set(c.up * share * lat.rm * open, 0, -1, 0); return;
+      case 10: set(c.low * share * lat.lm * open, 0, 1, 0); return;
+      case 11: set(c.low * share * lat.rm * open, 0, 1, 0); return;
       case 12: set(share * lat.cl, 0, 1, 0); return;
       case 13: set(share * lat.cr, 0, 1, 0); return;
       case 6: set(share * lat.cl * bow, 0.96, 0, -0.28); return;

@@ -122,7 +122,7 @@ export function buildCavity(): MeshPart {
   const part = newPart('cavity', 'cavity', 'cavity');
   // wide enough to back the lip corners seen from a three-quarter view
   const c: V3 = [0, MOUTH_Y - 0.004, 0.04];
-  const r: V3 = [0.042, 0.024, 0.05];
+  const r: V3 = [0.05, 0.024, 0.052];
   const rings = 14, segs = 20;
   const idx: number[][] = [];
   for (let i = 0; i <= rings; i++) {
@@ -134,7 +134,9 @@ export function buildCavity(): MeshPart {
       // keep the front wall behind the lips and the chin's skin, and the whole cavity 3 mm inside the head
       p[2] = Math.min(p[2], p[1] > MOUTH_Y ? 0.084 : 0.08 - 0.5 * (MOUTH_Y - p[1]));
       const q: V3 = [p[0], p[1], p[2]];
-      for (let k = 1; k < 40 && headSdf(q) > -0.003; k++) for (let i = 0; i < 3; i++) q[i] = c[i] + (p[i] - c[i]) * (1 - 0.025 * k);
+      // (only 0.4 mm in front, beside the lip corners, so a three-quarter view through the corner still meets it)
+      const inset = 0.003 - 0.0026 * smoothstep(0.055, 0.075, p[2]) * smoothstep(0.015, 0.03, Math.abs(p[0]));
+      for (let k = 1; k < 40 && headSdf(q) > -inset; k++) for (let i = 0; i < 3; i++) q[i] = c[i] + (p[i] - c[i]) * (1 - 0.025 * k);
       p[0] = q[0]; p[1] = q[1]; p[2] = q[2];
       row.push(pushVertex(part, p, CAVITY, smoothstep(c[1] + 0.006, c[1] - 0.01, p[1])));
     }
