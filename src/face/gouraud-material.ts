@@ -14,8 +14,8 @@ varying vec3 vLightFront;
 varying vec3 vLightBack;
 #endif
 #ifdef SPECULAR
-varying vec3 vNormalW;
-varying vec3 vViewW;
+uniform vec3 keyDir;
+varying float vSpec;
 #endif
 #if defined( VERTEX_OUTPUT ) && ! defined( encodeSRGB )
 // IEC 61966-2-1 sRGB transfer, per vertex: the fragment shader then only writes the interpolated colour
@@ -36,7 +36,11 @@ void main() {
   vec3 even = irradianceSH[ 0 ] + irradianceSH[ 4 ] * ( n.x * n.y ) + irradianceSH[ 5 ] * ( n.y * n.z )
     + irradianceSH[ 6 ] * ( 3.0 * n.z * n.z - 1.0 ) + irradianceSH[ 7 ] * ( n.x * n.z ) + irradianceSH[ 8 ] * ( n.x * n.x - n.y * n.y );
   vec3 odd = irradianceSH[ 1 ] * n.y + irradianceSH[ 2 ] * n.z + irradianceSH[ 3 ] * n.x;
+  #ifdef UNLIT
+  vLightFront = vec3( 1.0 );
+  #else
   vLightFront = max( even + odd, vec3( 0.0 ) );
+  #endif
   #ifdef DOUBLE_SIDED
   vLightBack = max( even - odd, vec3( 0.0 ) );
   #endif
@@ -47,8 +51,9 @@ void main() {
   #endif
   #endif
   #ifdef SPECULAR
-  vNormalW = n;
-  vViewW = cameraPosition - ( modelMatrix * vec4( transformed, 1.0 ) ).xyz;
+  // n·h of the key light per vertex (0 where the light is behind the surface); the fragment shader raises it to the power
+  vec3 h = normalize( keyDir + normalize( cameraPosition - ( modelMatrix * vec4( transformed, 1.0 ) ).xyz ) );
+  vSpec = dot( n, keyDir ) > 0.0 ? max( dot( n, h ), 0.0 ) : 0.0;
   #endif
 }
 `;
@@ -61,12 +66,10 @@ varying vec3 vLightFront;
 varying vec3 vLightBack;
 #endif
 #ifdef SPECULAR
-uniform vec3 keyDir;
 uniform vec3 keyColor;
 uniform float shininess;
 uniform float specular;
-varying vec3 vNormalW;
-varying vec3 vViewW;
+varying float vSpec;
 #endif
 
 void main() {
@@ -75,17 +78,17 @@ void main() {
   #else
   vec3 light = vLightFront;
   #endif
-  #ifdef VERTEX_OUTPUT
-  gl_FragColor = vec4( light, 1.0 );
-  #else
-  vec3 rgb = vColor.rgb * light;
   #ifdef SPECULAR
-  // Blinn-Phong highlight of the key light, normalised ((s + 8) / 8π), per pixel: only the small, shiny parts (eyes, teeth) pay for it
-  vec3 h = normalize( keyDir + normalize( vViewW ) );
-  float nh = max( dot( normalize( vNormalW ), h ), 0.0 );
-  rgb += keyColor * ( specular * ( shininess + 8.0 ) / 25.13 * pow( nh, shininess ) * max( dot( normalize( vNormalW ), keyDir ), 0.0 ) );
+  // Blinn-Phong highlight of the key light, normalised ((s + 8) / 8π): the power per pixel of the interpolated n·h, so the
+  // glint stays round on a coarse mesh while costing one varying (only the eyes use it)
+  vec3 glint = keyColor * ( specular * ( shininess + 8.0 ) / 25.13 * pow( vSpec, shininess ) );
+  #else
+  vec3 glint = vec3( 0.0 );
   #endif
-  gl_FragColor = vec4( rgb, 1.0 );
+  #ifdef VERTEX_OUTPUT
+  gl_FragColor = vec4( min( light + glint, vec3( 1.0 ) ), 1.0 ); // a white glint: added after encoding, it saturates either way
+  #else
+  gl_FragColor = vec4( vColor.rgb * light + glint, 1.0 );
   #include <tonemapping_fragment>
   #include <colorspace_fragment>
   #endif
@@ -155,16 +158,27 @@ export interface GouraudSpecular {
   shininess: number;
 }
 
+export interface GouraudOptions {
+  /** A per-pixel highlight of the brightest directional light (the eyes' glint). */
+  specular?: GouraudSpecular;
+  /** The vertex colours as they are, no lighting (the mouth cavity), still encoded per vertex. */
+  unlit?: boolean;
+}
+
 /**
  * A vertex-coloured matte material lit per vertex by the scene's ambient, hemisphere and directional lights;
- * with `specular`, plus a per-pixel highlight of the brightest directional light (eyes, teeth).
+ * with `specular`, plus a highlight of the brightest directional light; `unlit`, the colours alone.
  */
-export function createGouraudMaterial(name: string, side: Side = FrontSide, specular?: GouraudSpecular): ShaderMaterial {
+export function createGouraudMaterial(name: string, side: Side = FrontSide, options: GouraudOptions = {}): ShaderMaterial {
+  const { specular, unlit } = options;
   const uniforms: Record<string, { value: unknown }> = { irradianceSH: { value: SH } };
   if (specular) Object.assign(uniforms, { keyDir: { value: KEY_DIR }, keyColor: { value: KEY_COLOR }, shininess: { value: specular.shininess }, specular: { value: specular.strength } });
-  const m = new ShaderMaterial({ name, uniforms, vertexShader, fragmentShader, vertexColors: true, side, defines: specular ? { SPECULAR: '' } : {} });
+  const defines: Record<string, string> = {};
+  if (specular) defines.SPECULAR = '';
+  if (unlit) defines.UNLIT = '';
+  const m = new ShaderMaterial({ name, uniforms, vertexShader, fragmentShader, vertexColors: true, side, defines });
   m.onBeforeRender = onBeforeRender;
-  if (!specular) m.onBeforeCompile = vertexOutput;
+  m.onBeforeCompile = vertexOutput;
   return m;
 }
 

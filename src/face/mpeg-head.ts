@@ -1,6 +1,6 @@
 // The MPEG-4 head (paper §3: "Our 3D facial model is compliant with MPEG-4 standard"): loads head.glb, measures its FAPU from its FDPs, applies FAP frames.
 import {
-  BackSide, DoubleSide, FrontSide, Group, MeshBasicMaterial,
+  BackSide, DoubleSide, FrontSide, Group,
   type Material, type Mesh, type Object3D,
 } from 'three';
 import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
@@ -20,15 +20,14 @@ const AU = 1e-5;
 const THIN = /^(lid_|ear_|lids_ears|skin_lips)/;
 
 function faceMaterial(name: string, old: Material, mesh: string): Material {
-  const base = { vertexColors: true, name };
   switch (name) {
     case 'skin':
       return createGouraudMaterial(name, THIN.test(mesh) ? DoubleSide : FrontSide);
     case 'eye':
-      return createGouraudMaterial(name, FrontSide, { strength: 0.3, shininess: 220 });
+      return createGouraudMaterial(name, FrontSide, { specular: { strength: 0.3, shininess: 220 } });
     case 'cavity':
-      return new MeshBasicMaterial({ ...base, side: BackSide });
-    case 'teeth': return createGouraudMaterial(name, DoubleSide, { strength: 0.12, shininess: 24 });
+      return createGouraudMaterial(name, BackSide, { unlit: true });
+    case 'teeth': return createGouraudMaterial(name, FrontSide);
     case 'lining': return createGouraudMaterial(name, DoubleSide);
     case 'tongue': return createGouraudMaterial(name);
     case 'hair': return createGouraudMaterial(name);
