@@ -1,11 +1,13 @@
 // `npm run bench:head-browser`: the head at 640×480 in headless Chromium (SwiftShader): frames per second, Chromium's CPU time per frame and time to first frame, medians of interleaved runs against a baseline, from a production build of head-bench.html.
-import { copyFileSync, mkdirSync, readdirSync, readFileSync } from 'node:fs';
+import { copyFileSync, mkdirSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join } from 'node:path';
 import type { AddressInfo } from 'node:net';
 import { build } from 'vite';
 import type { Page } from 'playwright-core';
+import { chromiumCpuMs } from './bench/chromium-cpu.js';
+import { median } from './bench/measure.js';
 import { startE2e } from '../tests/e2e/harness.js';
 
 interface BenchResult { firstFrameMs: number; fps: number; frames: number; applyUs: number }
@@ -27,19 +29,6 @@ async function servePublished(): Promise<{ url: string; server: Server }> {
   return { url: `http://127.0.0.1:${(server.address() as AddressInfo).port}`, server };
 }
 
-/** CPU time (ms) used so far by every Chromium process: software WebGL runs on the CPU, so this is the frame's real cost, less disturbed by other load than fps. */
-function chromiumCpuMs(): number {
-  let ticks = 0;
-  for (const d of readdirSync('/proc')) {
-    if (!/^\d+$/.test(d)) continue;
-    try {
-      if (!readFileSync(`/proc/${d}/cmdline`, 'utf8').includes('chromium')) continue;
-      const f = readFileSync(`/proc/${d}/stat`, 'utf8').split(') ')[1].split(' ');
-      ticks += Number(f[11]) + Number(f[12]); // utime + stime
-    } catch { /* the process ended */ }
-  }
-  return (ticks * 1000) / 100; // USER_HZ = 100 on Linux
-}
 
 interface Run extends BenchResult { cpuMsPerFrame: number }
 
@@ -53,7 +42,6 @@ async function run(page: Page, url: string): Promise<Run> {
   return { ...r, cpuMsPerFrame: (c1 - c0) / r.frames };
 }
 
-const median = (v: number[]): number => { const s = [...v].sort((a, b) => a - b); return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2; };
 const ROUNDS = Number(process.env.BENCH_ROUNDS ?? 5);
 
 const e2e = await startE2e();

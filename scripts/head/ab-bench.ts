@@ -1,11 +1,13 @@
 // Dev tool (not CI): render cost of two head.glb files on the same bench page (head-bench.html, 640×480, SwiftShader), loaded alternately: fps and Chromium CPU per frame medians, so a geometry change is measured apart from the load on the machine.
 // Usage: npx tsx scripts/head/ab-bench.ts OLD.glb NEW.glb   (ROUNDS=6 by default; e.g. git show HEAD~1:models/head.glb > /tmp/old.glb)
-import { readdirSync, readFileSync } from 'node:fs';
 import { createServer, type Server } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join } from 'node:path';
 import type { AddressInfo } from 'node:net';
 import { build } from 'vite';
+import { readFileSync } from 'node:fs';
+import { chromiumCpuMs } from '../bench/chromium-cpu.js';
+import { median } from '../bench/measure.js';
 import { startE2e } from '../../tests/e2e/harness.js';
 
 const OUT = '/tmp/labbra-head-ab';
@@ -26,21 +28,7 @@ async function serve(glb: Buffer): Promise<{ server: Server; url: string }> {
   return { server, url: `http://127.0.0.1:${(server.address() as AddressInfo).port}` };
 }
 
-/** CPU time (ms) used so far by all Chromium processes (software WebGL runs on the CPU). */
-function chromiumCpuMs(): number {
-  let ticks = 0;
-  for (const d of readdirSync('/proc')) {
-    if (!/^\d+$/.test(d)) continue;
-    try {
-      if (!readFileSync(`/proc/${d}/cmdline`, 'utf8').includes('chromium')) continue;
-      const f = readFileSync(`/proc/${d}/stat`, 'utf8').split(') ')[1].split(' ');
-      ticks += Number(f[11]) + Number(f[12]);
-    } catch { /* the process ended */ }
-  }
-  return ticks * 10; // USER_HZ = 100
-}
 
-const median = (v: number[]): number => { const s = [...v].sort((a, b) => a - b); return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2; };
 
 const [oldPath, newPath] = process.argv.slice(2);
 if (!oldPath || !newPath) {
