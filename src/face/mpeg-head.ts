@@ -84,12 +84,18 @@ export class MpegHead {
     // after the lip pairs have read the morph targets: they move to the CPU (cheaper than the shader on software WebGL)
     this.blends = options.morphs === 'gpu' ? [] : map.meshes.map(createMorphBlend).filter((b): b is MorphBlend => b !== undefined);
     // the first draw in a scene attaches the blend to it; drawn under a root that is not a Scene (whose hook three.js never calls), blend here, a frame late
-    const firstDraw = (_r: unknown, scene: Object3D) => {
+    const firstDraw = (scene: Object3D) => {
       if ((scene as { isScene?: boolean }).isScene && this.scenes.has(scene)) return;
       this.attachTo(scene);
       this.updateMorphs();
     };
-    for (const b of this.blends) b.mesh.onBeforeRender = firstDraw;
+    for (const b of this.blends) {
+      const own = b.mesh.onBeforeRender; // kept: a hook the file's loader or its user set still runs
+      b.mesh.onBeforeRender = function (this: Object3D, r, scene, camera, geometry, material, group) {
+        firstDraw(scene);
+        own.call(this, r, scene, camera, geometry, material, group);
+      };
+    }
     [this.eyeL, this.eyeR] = eyes;
     const s = new Set(map.faps);
     if (this.eyeL) { s.add(23); s.add(25); }
@@ -140,6 +146,12 @@ export class MpegHead {
       const m = o as Mesh;
       if (m.isMesh) { m.material = faceMaterial((m.material as Material).name, m.material as Material, m.name); m.frustumCulled = false; m.renderOrder = drawOrder(m.name); }
     });
+    // a scene an MpegHead already set up has its morph targets on the CPU, in that head: a second head on it would not move
+    let taken: string | undefined;
+    scene.traverse((o) => { const m = o as Mesh; if (!taken && m.isMesh && m.morphTargetDictionary && !m.geometry.morphAttributes.position) taken = m.name; });
+    if (taken !== undefined) {
+      return fail({ code: 'head.morphs.taken', input: `${input}: mesh "${taken}"`, message: 'this scene is already set up by an MpegHead (its morph targets were moved to that head\'s CPU blend)', expected: 'a freshly loaded glTF scene (load or parse the file again), or the first head with { morphs: \'gpu\' }' });
+    }
     const map = buildMorphMap(scene, meta.value, f.value.fapu, input);
     if (!map.ok) return map;
     const eyes = (['eye_l', 'eye_r'] as const).map((name) => {

@@ -272,6 +272,17 @@ describe('errors name the input and what is accepted', () => {
     if (!d.ok) expect(d.errors[0].code).toBe('head.fapu.degenerate');
   });
 
+  it('refuses a scene another MpegHead already set up, naming the mesh, instead of a head that would not move', async () => {
+    const first = await MpegHead.parse(bytes(), GLB);
+    if (!first.ok) throw new Error('load');
+    const again = MpegHead.fromScene(first.value.object, 'reused');
+    expect(again.ok).toBe(false);
+    if (!again.ok) { expect(again.errors[0].code).toBe('head.morphs.taken'); expect(again.errors[0].input).toMatch(/^reused: mesh "/); expect(again.errors[0].expected).toMatch(/load or parse the file again/); }
+    const gpu = await MpegHead.parse(bytes(), GLB, { morphs: 'gpu' });
+    if (!gpu.ok) throw new Error('load');
+    expect(MpegHead.fromScene(gpu.value.object, 'shared', { morphs: 'gpu' }).ok).toBe(true);
+  });
+
   it('rejects a feature point that refers to a missing vertex', async () => {
     const r = await MpegHead.parse(bytes(), GLB);
     if (!r.ok) throw new Error('load');
