@@ -60,7 +60,9 @@ void main() {
 
 const fragmentShader = /* glsl */ `
 #include <common>
+#ifndef VERTEX_OUTPUT
 #include <color_pars_fragment>
+#endif
 varying vec3 vLightFront;
 #ifdef DOUBLE_SIDED
 varying vec3 vLightBack;

@@ -1,11 +1,11 @@
 // The view of the MPEG-4 head for the demo and the widget: a three.js renderer, orbiting camera and a close-up on the mouth (FDPs 2.2/2.3, 8.3/8.4).
-import { Color, PerspectiveCamera, Scene, SRGBColorSpace, Vector3, WebGLRenderer } from 'three';
+import { Color, PerspectiveCamera, Scene, SRGBColorSpace, Vector3, type WebGLRenderer } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import type { FapFrame } from '../core/fap.js';
 import { fail, ok, type Result } from '../core/result.js';
 import { createThreePointLights } from '../face/lights.js';
 import { MpegHead } from '../face/mpeg-head.js';
-import { isSoftwareWebGl } from '../face/software-webgl.js';
+import { createOpaqueRenderer } from '../face/opaque-renderer.js';
 
 export interface FaceView {
   readonly head: MpegHead;
@@ -30,8 +30,9 @@ const mid = (a: readonly number[] | undefined, b: readonly number[] | undefined,
 export async function createFaceView(canvas: HTMLCanvasElement, modelUrl: string): Promise<Result<FaceView>> {
   let renderer: WebGLRenderer;
   try {
-    // no MSAA on software WebGL (it halves the frame rate there); pixels are read right after a render, so no preserved buffer
-    renderer = new WebGLRenderer({ canvas, antialias: !isSoftwareWebGl() });
+    // no MSAA on software WebGL (it halves the frame rate there); pixels are read right after a render, so no preserved
+    // buffer; opaque (the scene has a background), so the compositor need not blend the canvas
+    renderer = createOpaqueRenderer(canvas);
   } catch (error) {
     return fail({ code: 'face.webgl', input: 'canvas', message: `WebGL is not available: ${String(error)}`, expected: 'a browser with WebGL enabled' });
   }

@@ -18,8 +18,9 @@ describe('demo page', () => {
     const page = await e2e.page(1200, 1150);
     const w = watch(page);
     await openDemo(e2e, page);
-    // software WebGL (SwiftShader here): the face draws without MSAA, which would halve its frame rate
-    expect(await page.evaluate(`document.getElementById('face').getContext('webgl2').getContextAttributes().antialias`)).toBe(false);
+    // software WebGL (SwiftShader here): the face draws without MSAA, which would halve its frame rate, to an opaque buffer
+    const attrs = await page.evaluate(`(({ antialias, alpha }) => ({ antialias, alpha }))(document.getElementById('face').getContext('webgl2').getContextAttributes())`);
+    expect(attrs).toEqual({ antialias: false, alpha: false });
     await page.click('#close-up');
     await page.waitForTimeout(500);
     const rest = await mouth(page);

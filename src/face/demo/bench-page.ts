@@ -38,6 +38,7 @@ async function main(): Promise<void> {
   const keys = ['a1', 'm', 'i1', 'u1', 'f', 'e1', 'o1', 's'];
   const frames = keys.map((k) => { const r = visemeFapFrame(k); return r.ok ? r.value : createFapFrame(); });
   const mix = createFapFrame();
+  const still = q.get('still') === '1'; // still=1: the same frame every time (no morph updates, no buffer uploads)
   const seconds = Number(new URLSearchParams(location.search).get('seconds') ?? 3);
   document.title = 'loop';
   let n = 0, applyMs = 0;
@@ -50,7 +51,7 @@ async function main(): Promise<void> {
       const f0 = frames[i], f1 = frames[(i + 1) % frames.length];
       for (let k = 0; k < mix.length; k++) mix[k] = f0[k] + (f1[k] - f0[k]) * a;
       const s = performance.now();
-      loaded.value.applyFaps(mix);
+      if (!still) loaded.value.applyFaps(mix);
       applyMs += performance.now() - s;
       view.render();
       n++;

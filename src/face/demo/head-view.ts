@@ -1,7 +1,8 @@
 // The head in a three.js scene at 640×480: camera views (front, three-quarter), three-point lights, render on demand.
-import { Color, PerspectiveCamera, Scene, SRGBColorSpace, WebGLRenderer } from 'three';
+import { Color, PerspectiveCamera, Scene, SRGBColorSpace, type WebGLRenderer } from 'three';
 import { createThreePointLights } from '../lights.js';
 import type { MpegHead } from '../mpeg-head.js';
+import { createOpaqueRenderer } from '../opaque-renderer.js';
 import { isSoftwareWebGl } from '../software-webgl.js';
 
 export { isSoftwareWebGl };
@@ -14,8 +15,8 @@ export class HeadView {
   readonly camera = new PerspectiveCamera(20, 640 / 480, 0.05, 5);
 
   constructor(container: HTMLElement, readonly head: MpegHead, width = 640, height = 480, options: { antialias?: boolean; preserveDrawingBuffer?: boolean } = {}) {
-    // antialias defaults to on, except on software WebGL
-    this.renderer = new WebGLRenderer({ antialias: options.antialias ?? !isSoftwareWebGl(), preserveDrawingBuffer: options.preserveDrawingBuffer ?? false });
+    // antialias defaults to on, except on software WebGL; an opaque drawing buffer (the scene has a background)
+    this.renderer = createOpaqueRenderer(undefined, options);
     this.renderer.setPixelRatio(1);
     this.renderer.setSize(width, height);
     this.renderer.outputColorSpace = SRGBColorSpace;
