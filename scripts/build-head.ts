@@ -4,13 +4,13 @@ import { pathToFileURL } from 'node:url';
 import * as THREE from 'three';
 import type { V3 } from './head/sdf.js';
 import { buildSkin, buildBrows } from './head/skin.js';
-import { buildEyeball, buildLid } from './head/eyes.js';
+import { buildEyeball, buildLid, lidColumn } from './head/eyes.js';
 import { buildLining, buildTeeth, buildTongue, buildCavity } from './head/mouth.js';
-import { buildHair, buildEar, hairlineTheta, hairEdgeVertex } from './head/hair.js';
+import { buildHair, buildEar, hairlineTheta, hairEdgeVertex, UNDER_HAIR } from './head/hair.js';
 import type { MeshPart } from './head/mesh-part.js';
 import { pickFeaturePoints, pos } from './head/fdp-points.js';
 import { MORPH_FAPS, fapDisplacement, type DeformAnchors } from './head/deform.js';
-import { CENTRE } from './head/landmarks.js';
+import { CENTRE, EYE } from './head/landmarks.js';
 import { exportGlb } from './head/glb.js';
 import { splitByMorphs, type MorphData, type MeshData } from './head/split.js';
 import { decimate } from './head/decimate.js';
@@ -50,9 +50,9 @@ function appendPart(a: MeshPart, b: MeshPart): void {
 }
 
 /**
- * Drops the skin triangles deep under the hair cap (polar angle from the centre below 0.7 of the hairline's, where
- * the cap stands ≥ 5 mm off the skull): they can be seen from no viewpoint outside the head, and software WebGL
- * pays for every triangle it is given.
+ * Drops the skin triangles deep under the hair cap (polar angle from the centre below UNDER_HAIR = 0.85 of the
+ * hairline's, where the cap stands ≥ 4.5 mm off the skull): they can be seen from no viewpoint outside the head, and
+ * software WebGL pays for every triangle it is given.
  */
 function dropUnderHair(part: MeshPart, keep: Set<number>): void {
   const P = part.positions;
@@ -60,7 +60,7 @@ function dropUnderHair(part: MeshPart, keep: Set<number>): void {
     if (keep.has(v)) return false;
     const x = P[3 * v] - CENTRE[0], y = P[3 * v + 1] - CENTRE[1], z = P[3 * v + 2] - CENTRE[2];
     const theta = Math.acos(y / Math.hypot(x, y, z));
-    return theta < 0.7 * hairlineTheta(Math.atan2(x, z));
+    return theta < UNDER_HAIR * hairlineTheta(Math.atan2(x, z));
   };
   const kept: number[] = [];
   for (let k = 0; k < part.indices.length; k += 3) {
@@ -99,24 +99,45 @@ function mergeMeshData(name: string, list: Array<Omit<MeshData, 'remap'>>): { da
  */
 function simplifyStatic(piece: MeshData, fdpVertices: number[]): MeshData {
   const locked = new Set(fdpVertices.map((v) => piece.remap[v]).filter((v) => v >= 0));
-  const { mesh, remap } = decimate(piece, { maxError: 0.0002, maxColour: 0.02, minNormalDot: 0.975, locked });
+  const P = piece.positions;
+  const maxErrorAt = (v: number): number => (nearHairline([P[3 * v], P[3 * v + 1], P[3 * v + 2]]) ? 0.0002 : 0.0005);
+  const { mesh, remap } = decimate(piece, { maxError: 0.0005, maxColour: 0.02, minNormalDot: 0.975, locked, maxErrorAt });
   return { ...mesh, remap: piece.remap.map((v) => (v < 0 ? -1 : remap[v])) };
 }
 
 /**
- * The jaw/cheek skin piece away from the face proper (more than 57° round from the front, toward the ears, and
- * under the jaw behind the chin) simplified like the static skin, and only where every FAP target moves a vertex
- * within 0.1 mm of the vertex it joins (so the deformed surface stays as close as the rest one).
+ * A moving skin piece (jaw/cheek/nose: `skin_face`; eyelids/brows: `skin_brow`) simplified like the static skin
+ * outside a kept region (the mouth and the skin round it; the eye openings), and only where every FAP target moves
+ * a vertex within `morphTolerance` of the vertex it joins (so the deformed surface stays as close as the rest one).
  */
-function simplifyFaceSides(piece: MeshData, fdpVertices: number[]): MeshData {
-  const locked = new Set(fdpVertices.map((v) => piece.remap[v]).filter((v) => v >= 0));
+function simplifyMoving(piece: MeshData, keptVertices: number[], kept: (p: V3) => boolean): MeshData {
+  const locked = new Set(keptVertices.map((v) => piece.remap[v]).filter((v) => v >= 0));
   const P = piece.positions;
-  const movable = (v: number): boolean => {
-    const x = P[3 * v], y = P[3 * v + 1], z = P[3 * v + 2];
-    return Math.atan2(Math.abs(x), z) > 0.9 || (y < -0.105 && z < 0.06);
-  };
-  const { mesh, remap } = decimate(piece, { maxError: 0.0002, maxColour: 0.02, minNormalDot: 0.975, locked, morphTolerance: 0.0002, movable });
+  const movable = (v: number): boolean => !kept([P[3 * v], P[3 * v + 1], P[3 * v + 2]]);
+  const { mesh, remap } = decimate(piece, { maxError: 0.0002, maxColour: 0.02, minNormalDot: 0.975, locked, morphTolerance: 0.0004, movable });
   return { ...mesh, remap: piece.remap.map((v) => (v < 0 ? -1 : remap[v])) };
+}
+
+/**
+ * The skin along the hairline, where the hair cap's edge dips under it at a shallow angle: a few tenths of a
+ * millimetre of simplification there move the visible hairline by millimetres (notches), so it is kept as built.
+ */
+function nearHairline(p: V3): boolean {
+  const x = p[0] - CENTRE[0], y = p[1] - CENTRE[1], z = p[2] - CENTRE[2];
+  const r = Math.acos(y / Math.hypot(x, y, z)) / hairlineTheta(Math.atan2(x, z));
+  return r > 0.9 && r < 1.0;
+}
+
+/** The mouth and the skin round it (lips, corners, philtrum, chin boss): kept at full density in `skin_face`. */
+function nearMouth(p: V3): boolean {
+  const mx = 0.04;
+  return Math.abs(p[0]) < mx && p[1] > -0.095 && p[1] < -0.035 && p[2] > 0.04;
+}
+
+/** The eye openings (lids' edges, canthi, the skin next to them): kept at full density in `skin_brow`. */
+function nearEyes(p: V3): boolean {
+  const ex = 0.022;
+  return Math.abs(Math.abs(p[0]) - EYE.x) < ex && Math.abs(p[1] - EYE.y) < 0.016 && p[2] > 0.03;
 }
 
 function spine(c: V3): V3 {
@@ -147,17 +168,18 @@ export async function buildHead(): Promise<{ glb: Uint8Array; fdpJson: string; s
   orientOutward(tongue, () => [0, -0.0725, 0.046]);
   orientOutward(cavity, () => [0, -0.066, 0.036]);
 
-  const lidCols = 31;
   const fdp = pickFeaturePoints({
     skin, slitUpper: skinR.slitUpper, slitLower: skinR.slitLower, cornerL, cornerR,
-    eyeL, eyeR, lidUL, lidUR, lidLL, lidLR, lidEdgeMid: 15, lidCanthusOut: 25, lidCanthusIn: 5,
+    eyeL, eyeR, lidUL, lidUR, lidLL, lidLR, lidEdgeMid: lidColumn(0), lidCanthusOut: lidColumn(1), lidCanthusIn: lidColumn(-1),
     tongue, hair, hairEdgeFront: hairEdgeVertex(0), hairEdgeL: hairEdgeVertex(0.2 * Math.PI), hairEdgeR: hairEdgeVertex(-0.2 * Math.PI), earL, earR,
   });
-  void lidCols;
   // the brow ribbons join the skin after the FDPs are picked (so no FDP lands on them)
   const brows = buildBrows();
   orientOutward(brows, spine);
+  const browFirst = skin.positions.length / 3;
   appendPart(skin, brows);
+  // the ribbons lie 0.25 mm over the skin: simplified apart from it they could sink into it, so they are kept whole
+  const ribbonVertices = Array.from({ length: brows.positions.length / 3 }, (_, i) => browFirst + i);
   dropUnderHair(skin, new Set(Object.values(fdp).filter((f) => f.part === skin.name).map((f) => f.index)));
   const anchors: DeformAnchors = {
     chin: fdp['2.1'].position, chinBoss: fdp['2.10'].position, cheekL: fdp['5.1'].position, cheekboneL: fdp['5.3'].position,
@@ -166,6 +188,7 @@ export async function buildHead(): Promise<{ glb: Uint8Array; fdpJson: string; s
   };
 
   const skinFdpVertices = Object.values(fdp).filter((f) => f.part === skin.name).map((f) => f.index);
+  const skinKept = [...skinFdpVertices, ...ribbonVertices];
   const parts = [skin, liningU, liningL, teethU, teethL, tongue, cavity, eyeL, eyeR, lidUL, lidLL, lidUR, lidLR, hair, earL, earR];
   const root = new THREE.Group();
   root.name = 'labbra_head';
@@ -174,6 +197,7 @@ export async function buildHead(): Promise<{ glb: Uint8Array; fdpJson: string; s
   const morphCounts: Record<string, number> = {};
   let triangles = 0;
   let meshCount = 0;
+  const perMesh: string[] = [];
   const shells: Array<{ part: string; data: Omit<MeshData, 'remap'> }> = [];
   const fdpHome = new Map<string, Array<{ mesh: string; remap: Int32Array; moving: boolean }>>();
   for (const part of parts) {
@@ -201,7 +225,7 @@ export async function buildHead(): Promise<{ glb: Uint8Array; fdpJson: string; s
     let pieces: MeshData[] = part.kind === 'skin'
       ? splitByMorphs(base, [{ suffix: '_lips', faps: (f) => LIP_FAPS.has(f) }, { suffix: '_face', faps: (f) => !UPPER_FAPS.has(f) }, { suffix: '_brow', faps: (f) => UPPER_FAPS.has(f) }])
       : [{ ...base, remap: Int32Array.from({ length: n }, (_, i) => i) }];
-    if (part.kind === 'skin') pieces = pieces.map((piece) => (piece.name === 'skin' ? simplifyStatic(piece, skinFdpVertices) : piece.name === 'skin_face' ? simplifyFaceSides(piece, skinFdpVertices) : piece));
+    if (part.kind === 'skin') pieces = pieces.map((piece) => (piece.name === 'skin' ? simplifyStatic(piece, skinFdpVertices) : piece.name === 'skin_face' ? simplifyMoving(piece, skinKept, nearMouth) : piece.name === 'skin_brow' ? simplifyMoving(piece, skinKept, nearEyes) : piece));
     let mat = materials.get(part.material);
     if (!mat) {
       mat = new THREE.MeshStandardMaterial({ name: part.material, vertexColors: true, metalness: 0, roughness: MATERIALS[part.material].roughness });
@@ -224,6 +248,7 @@ export async function buildHead(): Promise<{ glb: Uint8Array; fdpJson: string; s
       g.setAttribute('color', new THREE.Float32BufferAttribute(piece.colors, 3));
       g.setIndex(piece.indices);
       triangles += piece.indices.length / 3;
+      perMesh.push(`${piece.name} ${piece.positions.length / 3}/${piece.indices.length / 3}`);
       if (piece.morphs.length) {
         g.morphAttributes.position = piece.morphs.map((m) => {
           const attr = new THREE.Float32BufferAttribute(m.data, 3);
@@ -258,7 +283,7 @@ export async function buildHead(): Promise<{ glb: Uint8Array; fdpJson: string; s
     },
   };
   const glb = await exportGlb(root);
-  const summary = `head.glb: ${glb.length} bytes, ${triangles} triangles, ${meshCount} meshes, morph targets for FAPs ${Object.keys(morphCounts).join(' ')}`;
+  const summary = `head.glb: ${glb.length} bytes, ${triangles} triangles, ${meshCount} meshes, morph targets for FAPs ${Object.keys(morphCounts).join(' ')}\nvertices/triangles per mesh: ${perMesh.join(', ')}`;
   return { glb, fdpJson: JSON.stringify(root.userData.mpeg4.fdp, null, 1) + '\n', summary };
 }
 

@@ -1,4 +1,4 @@
-// Dev helper: renders the head page for a few visemes and views (the page's views, plus profile, other-3q, back-3q by turning the head) into /tmp/head-*.png for a person to look at.
+// Dev helper: renders the head page for a few visemes and views (the page's views, plus profile, other-3q, back-3q, above by turning the head) into /tmp/head-*.png for a person to look at.
 import { startE2e } from '../tests/e2e/harness.js';
 
 const e2e = await startE2e();
@@ -17,9 +17,11 @@ try {
       const h = (window as any).labbraHead;
       h.head.object.traverse((o: any) => { if (o.isMesh) o.visible = true; });
       if (v.startsWith('!')) { const [names, rest] = v.slice(1).split('|'); h.head.object.traverse((o: any) => { if (o.isMesh && names.split(',').includes(o.name)) o.visible = false; }); v = rest; }
-      // 'profile' / 'back-3q': the front camera with the head turned (views the page does not have)
-      const turn: Record<string, number> = { profile: Math.PI / 2, 'other-3q': 0.61, 'back-3q': 2.3 };
+      // 'profile' / 'back-3q' / 'above': the front camera with the head turned (views the page does not have)
+      const turn: Record<string, number> = { profile: Math.PI / 2, 'other-3q': 0.61, 'back-3q': 2.3, above: 0.5 };
+      const tilt: Record<string, number> = { above: 0.6 }; // head bowed toward the camera: the crown and scalp seen from above-ish
       h.head.object.rotation.y = turn[w] ?? 0;
+      h.head.object.rotation.x = tilt[w] ?? 0;
       h.setView(turn[w] === undefined ? w : 'front');
       if (v.startsWith('{')) h.faps(JSON.parse(v)); else h.viseme(v);
       return h.measureMouth();

@@ -13,6 +13,8 @@ export interface DecimateOptions {
   /** For a mesh with morph targets: the largest difference (m) between a collapsed vertex's displacement and its
    * target's, in every target (so the deformed surface stays as close as the rest one). Required then. */
   morphTolerance?: number;
+  /** A tighter (or looser) error bound for some vertices: replaces maxError for vertex v (default: maxError everywhere). */
+  maxErrorAt?: (v: number) => number;
   /** Which vertices may be collapsed at all (default: every one not locked). */
   movable?: (v: number) => boolean;
 }
@@ -74,7 +76,8 @@ export function decimate(mesh: Omit<MeshData, 'remap'>, o: DecimateOptions): { m
         const e = evalQ(Q, v, P[3 * u], P[3 * u + 1], P[3 * u + 2]) / Math.max(1, count[v]);
         if (e < bestCost) { bestCost = e; best = u; }
       }
-      if (best >= 0 && bestCost <= o.maxError * o.maxError) cand.push({ v, u: best, cost: bestCost });
+      const bound = o.maxErrorAt ? o.maxErrorAt(v) : o.maxError;
+      if (best >= 0 && bestCost <= bound * bound) cand.push({ v, u: best, cost: bestCost });
     }
     cand.sort((a, b) => a.cost - b.cost || a.v - b.v);
     const touched = new Uint8Array(n);

@@ -19,13 +19,16 @@ export function eyeCentre(side: 1 | -1): V3 {
 export function buildEyeball(side: 1 | -1): MeshPart {
   const part = newPart(side > 0 ? 'eye_l' : 'eye_r', side > 0 ? 'eye_l' : 'eye_r', 'eye');
   const c = eyeCentre(side);
-  const rings = 28, segs = 32;
+  const segs = 24;
   const irisA = Math.asin(EYE.irisR / EYE.r), pupilA = Math.asin(EYE.pupilR / EYE.r);
   const idx: number[][] = [];
   const front = pushVertex(part, [c[0], c[1], c[2] + EYE.r + 0.0008], PUPIL);
-  // the back of the ball (beyond 112° from the front pole) is always inside the socket: not built
-  for (let i = 1; i <= Math.round(rings * 0.62); i++) {
-    const a = (Math.PI * i) / rings; // angle from the +z pole
+  // rings (angle from the +z pole): close at the pupil and the iris edge, where the colour changes, sparse over the
+  // sclera; the back of the ball (beyond 96° from the front pole) is always inside the socket: not built (the lid
+  // opening reaches ≈ 56° from the pole, 79° with the eyeball turned 0.4 rad, the head's slider range)
+  const deg = Math.PI / 180;
+  const rings = [pupilA - 0.025, pupilA + 0.025, 14 * deg, 18.5 * deg, 23 * deg, irisA, irisA + 0.045, irisA + 0.09, 44 * deg, 60 * deg, 78 * deg, 96 * deg];
+  for (const a of rings) {
     const row: number[] = [];
     const bulge = 0.0008 * Math.max(0, 1 - (a / irisA) ** 2);
     const r = EYE.r + bulge;
@@ -35,7 +38,7 @@ export function buildEyeball(side: 1 | -1): MeshPart {
       const t = (a - pupilA) / (irisA - pupilA);
       col = mix3(IRIS_IN, IRIS_OUT, smoothstep(0.2, 1, t));
     } else col = mix3(IRIS_OUT, SCLERA, smoothstep(irisA, irisA + 0.08, a));
-    if (a >= pupilA && a < pupilA + 0.02) col = mix3(PUPIL, IRIS_IN, (a - pupilA) / 0.02);
+    if (a >= pupilA - 0.025 && a < pupilA + 0.025) col = mix3(PUPIL, IRIS_IN, smoothstep(pupilA - 0.025, pupilA + 0.025, a));
     for (let j = 0; j < segs; j++) {
       const b = (2 * Math.PI * j) / segs;
       row.push(pushVertex(part, [c[0] + r * Math.sin(a) * Math.cos(b), c[1] + r * Math.sin(a) * Math.sin(b), c[2] + r * Math.cos(a)], col));
@@ -64,18 +67,35 @@ export function lowerLidEdge(phi: number, side: 1 | -1): number {
   return -Math.asin(EYE.irisR / LID_R) * Math.pow(1 - u * u, 0.75) + tilt;
 }
 
+/** Lid columns: LID_COLS + 1 vertices per row, from yaw −1.5 to 1.5 rad about the eye centre. */
+export const LID_COLS = 22;
+const LID_ROWS = 7;
+
+/** Yaw (times the side) of lid column j: closer inside the opening (|phi| < 0.98), where the lid edge is seen, sparser beyond the canthi, where the lid lies under the skin. */
+export function lidPhi(j: number): number {
+  const u = -1 + (2 * j) / LID_COLS;
+  return 1.5 * (0.7 * u + 0.3 * u * u * u);
+}
+
+/** The lid column nearest yaw phi (times the side). */
+export function lidColumn(phi: number): number {
+  let best = 0;
+  for (let j = 1; j <= LID_COLS; j++) if (Math.abs(lidPhi(j) - phi) < Math.abs(lidPhi(best) - phi)) best = j;
+  return best;
+}
+
 /** A lid: part of a sphere shell from its edge to where it sinks under the skin. */
 export function buildLid(side: 1 | -1, upper: boolean): MeshPart {
   const kind = (upper ? 'lid_upper_' : 'lid_lower_') + (side > 0 ? 'l' : 'r');
   const part = newPart(kind, kind as MeshPart['kind'], 'skin');
   const c = eyeCentre(side);
-  const cols = 30, rows = 9;
+  const cols = LID_COLS, rows = LID_ROWS;
   const idx: number[][] = [];
   for (let i = 0; i <= rows; i++) {
     const row: number[] = [];
     const t = (i / rows) ** 1.25; // 0 at the lid edge; rows closer there, where the lid curves most
     for (let j = 0; j <= cols; j++) {
-      const phi = -1.5 + (3.0 * j) / cols;
+      const phi = lidPhi(j);
       const edge = upper ? upperLidEdge(phi, side) : lowerLidEdge(phi, side);
       const far = edge + (upper ? 1.05 : -0.95);
       const pitch = edge + (far - edge) * t;
@@ -91,7 +111,7 @@ export function buildLid(side: 1 | -1, upper: boolean): MeshPart {
   // the inner rim of the lid: a thin strip turning in toward the eyeball
   const rim: number[] = [];
   for (let j = 0; j <= cols; j++) {
-    const phi = -1.5 + (3.0 * j) / cols;
+    const phi = lidPhi(j);
     const edge = upper ? upperLidEdge(phi, side) : lowerLidEdge(phi, side);
     const r = EYE.r + 0.0002, yaw = phi * side;
     rim.push(pushVertex(part, [c[0] + r * Math.cos(edge) * Math.sin(yaw), c[1] + r * Math.sin(edge), c[2] + r * Math.cos(edge) * Math.cos(yaw)], LID_EDGE));

@@ -21,12 +21,18 @@ export function hairlineTheta(phi: number): number {
   return (deg * Math.PI) / 180;
 }
 
+/**
+ * The skin below this fraction of the hairline's polar angle is left out (build-head.ts): the cap stands ≥ 4.5 mm
+ * off the skull there (its thickness only starts to fall at 0.8 of the way to the hairline), so no viewpoint sees it.
+ */
+export const UNDER_HAIR = 0.85;
+
 function hairThickness(p: V3, t: number): number {
   const crown = 0.005 + 0.014 * smoothstep(0.0, 0.1, p[1]) + 0.005 * smoothstep(0.0, -0.08, p[2]) + 0.005 * smoothstep(0.045, 0.07, Math.abs(p[0])) * smoothstep(-0.01, 0.03, p[1]);
   return crown * (1 - smoothstep(0.8, 1, t)) - 0.0012 * smoothstep(0.9, 1, t);
 }
 
-const HAIR_COLS = 80, HAIR_ROWS = 18;
+const HAIR_COLS = 72, HAIR_ROWS = 11;
 
 /** Azimuth of hair column j (0 = the forehead; evenly spaced: sparser columns at the back let the skin poke through the hairline there). */
 function hairPhi(j: number): number {
@@ -45,7 +51,7 @@ export function buildHair(): MeshPart {
   const cols = HAIR_COLS, rows = HAIR_ROWS;
   const idx: number[][] = [];
   for (let i = 0; i <= rows; i++) {
-    const t = 1 - (1 - (i + 0.3) / (rows + 0.3)) ** 1.3; // rows closer toward the hairline, where the cap thins
+    const t = 1 - (1 - (i + 0.3) / (rows + 0.3)) ** 1.5; // rows closer toward the hairline, where the cap thins and meets the skin
     const row: number[] = [];
     for (let j = 0; j < cols; j++) {
       const phi = hairPhi(j);
@@ -70,7 +76,7 @@ export function buildHair(): MeshPart {
 /** An ear: a thin, tilted disc with a rim and a hollow (concha). */
 export function buildEar(side: 1 | -1): MeshPart {
   const part = newPart(side > 0 ? 'ear_l' : 'ear_r', 'ear', 'skin');
-  const rings = 12, segs = 22;
+  const rings = 8, segs = 18; // small at 640×480
   const idx: number[][] = [];
   const c: V3 = [side * 0.0695, -0.019, -0.008];
   for (let i = 0; i <= rings; i++) {

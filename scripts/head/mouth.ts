@@ -46,6 +46,10 @@ function toothPhase(arc: number, scale: number): number {
   return k >= TOOTH_W.length ? 0.5 : a / (TOOTH_W[k] * scale); // 0..1 across one tooth
 }
 
+/** Angles round a tooth's cross-section (0: biting edge, 0–180°: labial, 180°: gum, beyond: lingual): close at the
+ * labial side of the edge, which the open mouth shows (8 equal steps shaded the edge dark), sparse on the lingual side. */
+const RING_DEG = [0, 15, 45, 90, 135, 180, 245, 310];
+
 /** An arch of teeth with gums: a tube swept along a parabola-like arch. */
 export function buildTeeth(upper: boolean): MeshPart {
   const part = newPart(upper ? 'teeth_upper' : 'teeth_lower', upper ? 'teeth_upper' : 'teeth_lower', 'teeth');
@@ -55,10 +59,13 @@ export function buildTeeth(upper: boolean): MeshPart {
   const height = upper ? 0.0125 : 0.011;
   const sign = upper ? 1 : -1; // gum direction
   const halfW = upper ? 0.028 : 0.025, depth = 0.036;
-  const segs = 48, ring = 12;
+  // the arch's samples fall where they did with 48 segments over u ∈ [−1, 1] (the same tooth gaps), but only the
+  // part in front of the cheeks (|u| ≤ 0.75: incisors, canines, premolars) is built: the molars behind it never
+  // show through the lips; 8 vertices round the cross-section (it is seen as a white edge and a labial face)
+  const segs = 36, ring = RING_DEG.length, uMax = 0.75;
   const idx: number[][] = [];
   for (let i = 0; i <= segs; i++) {
-    const u = -1 + (2 * i) / segs;
+    const u = -uMax + (2 * uMax * i) / segs;
     const ang = u * 1.25;
     const x = halfW * Math.sin(ang) / Math.sin(1.25);
     const z = zf - depth * (1 - Math.cos(ang)) / (1 - Math.cos(1.25));
@@ -72,7 +79,7 @@ export function buildTeeth(upper: boolean): MeshPart {
     const back = Math.abs(u) > 0.7 ? 1 - smoothstep(0.7, 1, Math.abs(u)) * 0.5 : 1;
     const row: number[] = [];
     for (let k = 0; k < ring; k++) {
-      const a = (2 * Math.PI * k) / ring;
+      const a = RING_DEG[k] * Math.PI / 180;
       // cross-section: thin at the biting edge, thick at the gum
       const v = (1 - Math.cos(a)) / 2; // 0 at the edge … 1 at the gum
       const thick = (0.0012 + 0.0058 * Math.sqrt(v)) * (Math.abs(u) > 0.45 ? 1.15 : 1);
@@ -96,7 +103,7 @@ export function buildTongue(): MeshPart {
   const part = newPart('tongue', 'tongue', 'tongue');
   const c: V3 = [0, MOUTH_Y - 0.0115, 0.044];
   const r: V3 = [0.02, 0.0058, 0.0285];
-  const rings = 18, segs = 24;
+  const rings = 12, segs = 16; // dark and mostly hidden behind the teeth
   const idx: number[][] = [];
   for (let i = 0; i <= rings; i++) {
     const a = (Math.PI * i) / rings; // from the tip (+z) backward
@@ -123,7 +130,7 @@ export function buildCavity(): MeshPart {
   // wide enough to back the lip corners seen from a three-quarter view
   const c: V3 = [0, MOUTH_Y - 0.004, 0.04];
   const r: V3 = [0.05, 0.024, 0.052];
-  const rings = 14, segs = 20;
+  const rings = 10, segs = 14; // dark and unlit: coarse is enough
   const idx: number[][] = [];
   for (let i = 0; i <= rings; i++) {
     const a = (Math.PI * i) / rings;

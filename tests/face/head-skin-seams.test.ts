@@ -3,7 +3,7 @@ import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { BufferAttribute, Mesh, Object3D } from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import { hairlineTheta } from '../../scripts/head/hair.js';
+import { hairlineTheta, UNDER_HAIR } from '../../scripts/head/hair.js';
 import { CENTRE, MOUTH_Y, MOUTH_W } from '../../scripts/head/landmarks.js';
 
 const SKIN = ['skin', 'skin_face', 'skin_lips', 'skin_brow'];
@@ -50,10 +50,10 @@ function allowedOpening(p: P3): boolean {
   return slit || p[1] < -0.2 || underHair(p);
 }
 
-/** Well inside the hair cap (polar angle from the centre below 0.75 of the hairline's). */
+/** Well inside the hair cap (polar angle from the centre below UNDER_HAIR + 0.05 of the hairline's: the cut's triangles reach a little past it). */
 function underHair(p: P3): boolean {
   const x = p[0] - CENTRE[0], y = p[1] - CENTRE[1], z = p[2] - CENTRE[2];
-  return Math.acos(y / Math.hypot(x, y, z)) < 0.75 * hairlineTheta(Math.atan2(x, z));
+  return Math.acos(y / Math.hypot(x, y, z)) < (UNDER_HAIR + 0.05) * hairlineTheta(Math.atan2(x, z));
 }
 
 describe('the skin of models/head.glb', () => {
