@@ -122,4 +122,17 @@ describe('static skin simplification', () => {
     const confined = decimate(mesh, { ...opts, morphTolerance: 0.0001, movable: (v) => base.positions[3 * v] < -0.05 });
     for (let v = 0; v < n; v++) if (base.positions[3 * v] >= -0.05) expect(confined.remap[v]).toBeGreaterThanOrEqual(0);
   });
+
+  it('holds a tighter bound where maxErrorAt asks for one (the skin along the hairline) and the looser one elsewhere', () => {
+    // a coarse cap: at 0.5 mm some of its vertices collapse, at 0.02 mm none of them can
+    const cap = sphereCap(0.1, 10, 24, 1.2);
+    const loose = decimate(cap, { ...opts, maxError: 0.0005 });
+    const tightHalf = decimate(cap, { ...opts, maxError: 0.0005, maxErrorAt: (v) => (cap.positions[3 * v] > 0 ? 0.00002 : 0.0005) });
+    const n0 = cap.positions.length / 3;
+    expect(loose.mesh.positions.length / 3).toBeLessThan(n0 - 20);
+    let goneTight = 0, goneLoose = 0;
+    for (let v = 0; v < n0; v++) if (tightHalf.remap[v] < 0) { if (cap.positions[3 * v] > 0) goneTight++; else goneLoose++; }
+    expect(goneTight).toBe(0);
+    expect(goneLoose).toBeGreaterThan(0);
+  });
 });
