@@ -156,7 +156,7 @@ describe('morph targets blended on the CPU', () => {
       const ref = raw.scene.getObjectByName(m.name) as Mesh;
       const base = ref.geometry.attributes.position, drawn = m.geometry.attributes.position;
       const targets = ref.geometry.morphAttributes.position!;
-      for (let v = 0; v < base.count; v += 7) {
+      for (let v = 0; v < base.count; v += 3) {
         let y = base.getY(v);
         targets.forEach((t, i) => { y += m.morphTargetInfluences![i] * t.getY(v); });
         expect(drawn.getY(v)).toBeCloseTo(y, 6);
