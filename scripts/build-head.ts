@@ -3,14 +3,14 @@ import { writeFileSync, mkdirSync } from 'node:fs';
 import { pathToFileURL } from 'node:url';
 import * as THREE from 'three';
 import type { V3 } from './head/sdf.js';
-import { buildSkin, buildBrows } from './head/skin.js';
+import { buildSkin, buildBrows, upperLipH, lowerLipH } from './head/skin.js';
 import { buildEyeball, buildLid, lidColumn } from './head/eyes.js';
 import { buildLining, buildTeeth, buildTongue, buildCavity } from './head/mouth.js';
 import { buildHair, buildEar, hairlineTheta, hairEdgeVertex, UNDER_HAIR } from './head/hair.js';
 import type { MeshPart } from './head/mesh-part.js';
 import { pickFeaturePoints, pos } from './head/fdp-points.js';
 import { MORPH_FAPS, fapDisplacement, type DeformAnchors } from './head/deform.js';
-import { CENTRE, EYE } from './head/landmarks.js';
+import { CENTRE, EYE, MOUTH_W, mouthLineY } from './head/landmarks.js';
 import { exportGlb } from './head/glb.js';
 import { splitByMorphs, type MorphData, type MeshData } from './head/split.js';
 import { decimate } from './head/decimate.js';
@@ -70,8 +70,8 @@ function dropUnderHair(part: MeshPart, keep: Set<number>): void {
   part.indices = kept;
 }
 
-/** Thin shells merged into one mesh. */
-const SHELLS = /^(lid_|ear_)/;
+/** Shells merged into one mesh per kind: the four eyelids (closed toward the eyeball, front-faced) and the two ears (thin, double-sided). */
+const SHELLS: Array<[RegExp, string]> = [[/^lid_/, 'lid_shells'], [/^ear_/, 'ear_shells']];
 
 /** Concatenates meshes (same material): vertices, triangles, and each FAP's morph (zero where a mesh had none). */
 function mergeMeshData(name: string, list: Array<Omit<MeshData, 'remap'>>): { data: Omit<MeshData, 'remap'>; remaps: Int32Array[] } {
@@ -132,6 +132,18 @@ function nearHairline(p: V3): boolean {
 function nearMouth(p: V3): boolean {
   const mx = 0.04;
   return Math.abs(p[0]) < mx && p[1] > -0.095 && p[1] < -0.035 && p[2] > 0.04;
+}
+
+/**
+ * The lips themselves in `skin_lips`: the vermilion and its border, the contact line and the corners, with 3 mm of
+ * skin round them (and anything behind the face), kept at full density; the skin farther round the mouth that the
+ * lip FAPs move (toward the nose base, the chin and the cheeks) is simplified like `skin_face`.
+ */
+function nearLips(p: V3): boolean {
+  const [x, y, z] = p, s = Math.abs(x) / MOUTH_W, dy = y - mouthLineY(x);
+  if (z < 0.04) return true;
+  if (s > 1.3) return false;
+  return dy < upperLipH(s) + 0.003 && dy > -lowerLipH(s) - 0.003;
 }
 
 /** The eye openings (lids' edges, canthi, the skin next to them): kept at full density in `skin_brow`. */
@@ -225,20 +237,23 @@ export async function buildHead(): Promise<{ glb: Uint8Array; fdpJson: string; s
     let pieces: MeshData[] = part.kind === 'skin'
       ? splitByMorphs(base, [{ suffix: '_lips', faps: (f) => LIP_FAPS.has(f) }, { suffix: '_face', faps: (f) => !UPPER_FAPS.has(f) }, { suffix: '_brow', faps: (f) => UPPER_FAPS.has(f) }])
       : [{ ...base, remap: Int32Array.from({ length: n }, (_, i) => i) }];
-    if (part.kind === 'skin') pieces = pieces.map((piece) => (piece.name === 'skin' ? simplifyStatic(piece, skinFdpVertices) : piece.name === 'skin_face' ? simplifyMoving(piece, skinKept, nearMouth) : piece.name === 'skin_brow' ? simplifyMoving(piece, skinKept, nearEyes) : piece));
+    if (part.kind === 'skin') pieces = pieces.map((piece) => (piece.name === 'skin' ? simplifyStatic(piece, skinFdpVertices) : piece.name === 'skin_face' ? simplifyMoving(piece, skinKept, nearMouth) : piece.name === 'skin_brow' ? simplifyMoving(piece, skinKept, nearEyes) : piece.name === 'skin_lips' ? simplifyMoving(piece, skinKept, nearLips) : piece));
     let mat = materials.get(part.material);
     if (!mat) {
       mat = new THREE.MeshStandardMaterial({ name: part.material, vertexColors: true, metalness: 0, roughness: MATERIALS[part.material].roughness });
       materials.set(part.material, mat);
     }
-    if (SHELLS.test(part.name)) { shells.push({ part: part.name, data: base }); continue; }
+    if (SHELLS.some(([re]) => re.test(part.name))) { shells.push({ part: part.name, data: base }); continue; }
     fdpHome.set(part.name, pieces.map((p) => ({ mesh: p.name, remap: p.remap, moving: p.morphs.length > 0 })));
     addMesh(pieces, mat);
   }
-  // the eyelids and ears (same material, both sides): one mesh, one draw call instead of six
-  const merged = mergeMeshData('lids_ears', shells.map((s) => s.data));
-  shells.forEach((s, k) => fdpHome.set(s.part, [{ mesh: 'lids_ears', remap: merged.remaps[k], moving: true }]));
-  addMesh([{ ...merged.data, remap: new Int32Array(0) }], materials.get('skin')!);
+  // the four eyelids in one mesh (drawn front-faced), the two ears in another (drawn from both sides)
+  for (const [re, name] of SHELLS) {
+    const mine = shells.filter((s) => re.test(s.part));
+    const merged = mergeMeshData(name, mine.map((s) => s.data));
+    mine.forEach((s, k) => fdpHome.set(s.part, [{ mesh: name, remap: merged.remaps[k], moving: merged.data.morphs.length > 0 }]));
+    addMesh([{ ...merged.data, remap: new Int32Array(0) }], materials.get('skin')!);
+  }
 
   function addMesh(pieces: MeshData[], mat: THREE.Material): void {
     for (const piece of pieces) {

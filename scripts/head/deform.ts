@@ -2,9 +2,9 @@
 import type { V3 } from './sdf.js';
 import { bump, smoothstep } from './sdf.js';
 import type { PartKind } from './mesh-part.js';
-import { MOUTH_W, MOUTH_Y, NOSE_BASE_Y, TMJ, EYE, LID_R, mouthLineY } from './landmarks.js';
+import { MOUTH_W, MOUTH_Y, NOSE_BASE_Y, TMJ, EYE, LID_R, LID_R_LOWER, mouthLineY } from './landmarks.js';
 import { upperLipH, lowerLipH } from './skin.js';
-import { upperLidEdge, lowerLidEdge } from './eyes.js';
+import { upperLidEdge, lowerLidEdge, closingShare } from './eye-opening.js';
 
 /** Reference amount each morph target is built for: metres for translations, radians for rotations. */
 export interface MorphRef { fap: number; ref: number; unit: 'm' | 'rad' }
@@ -218,20 +218,26 @@ export function fapDisplacement(fap: number, ref: number, v: DeformVertex, a: De
     }
     return;
   }
-  if (fap >= 19 && fap <= 22) { // eyelids: rotate the lid about the eye centre
+  if (fap >= 19 && fap <= 22) { // eyelids: the lid slides over the eyeball along meridians about the eye centre
     const kinds: PartKind[] = ['lid_upper_l', 'lid_upper_r', 'lid_lower_l', 'lid_lower_r'];
     if (v.part !== kinds[fap - 19]) return;
     const upper = fap <= 20, sgn: 1 | -1 = fap % 2 === 1 ? 1 : -1;
     const cx = sgn * EYE.x;
     const rel: V3 = [x - cx, y - EYE.y, z - EYE.cz];
     const r = Math.hypot(rel[0], rel[1], rel[2]);
-    const pitch = Math.asin(rel[1] / r), yaw = Math.atan2(rel[0], rel[2]) * sgn;
-    const edge = upper ? upperLidEdge(yaw, sgn) : lowerLidEdge(yaw, sgn);
+    const pitch = Math.asin(rel[1] / r), yaw = Math.atan2(rel[0], rel[2]);
+    const phi = yaw * sgn;
+    const edge = upper ? upperLidEdge(phi, sgn) : lowerLidEdge(phi, sgn);
     const w = upper ? 1 - smoothstep(0, 1.2, pitch - edge) : 1 - smoothstep(0, 1.2, edge - pitch);
-    const e0 = Math.asin(EYE.irisR / LID_R);
-    const beta = e0 + Math.asin(Math.min(1, ref / LID_R - Math.sin(e0)));
-    const q = rotateX(v.p, EYE.y, EYE.cz, (upper ? 1 : -1) * beta * w);
-    out[1] = q[1] - y; out[2] = q[2] - z;
+    // at the middle the edge (FDP 3.1 / 3.3) moves `ref` vertically; elsewhere each column closes in proportion to
+    // its opening, so the closed upper lid lies along the lower lid's edge and the canthi stay put
+    const lidR = upper ? LID_R : LID_R_LOWER;
+    const e0 = Math.asin(EYE.irisR / lidR);
+    const beta = e0 + Math.asin(Math.min(1, ref / lidR - Math.sin(e0)));
+    const p2 = pitch + (upper ? -1 : 1) * beta * closingShare(phi, sgn) * w;
+    out[0] = r * Math.cos(p2) * Math.sin(yaw) - rel[0];
+    out[1] = r * Math.sin(p2) - rel[1];
+    out[2] = r * Math.cos(p2) * Math.cos(yaw) - rel[2];
     return;
   }
   if (fap >= 31 && fap <= 38) {

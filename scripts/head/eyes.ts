@@ -1,7 +1,8 @@
 // Eyeballs (sclera, iris, pupil) and eyelid shells tangent to the iris at neutral (MPEG-4 neutral face; FDP group 3).
 import type { V3 } from './sdf.js';
 import { smoothstep } from './sdf.js';
-import { EYE, LID_R } from './landmarks.js';
+import { EYE, LID_R, LID_R_LOWER } from './landmarks.js';
+import { upperLidEdge, lowerLidEdge } from './eye-opening.js';
 import { type MeshPart, newPart, pushVertex, mix3, gridQuads } from './mesh-part.js';
 
 const SCLERA: V3 = [0.95, 0.93, 0.9];
@@ -54,18 +55,7 @@ export function buildEyeball(side: 1 | -1): MeshPart {
   return part;
 }
 
-/** Upper lid edge pitch (rad) at yaw phi: tangent to the iris top at phi = 0, closed beyond the canthi. */
-export function upperLidEdge(phi: number, side: 1 | -1): number {
-  const pc = 0.98, u = Math.min(1, Math.abs(phi) / pc);
-  const tilt = 0.07 * phi * side; // outer canthus a little higher
-  return Math.asin(EYE.irisR / LID_R) * Math.pow(1 - u * u, 0.55) + tilt;
-}
-
-export function lowerLidEdge(phi: number, side: 1 | -1): number {
-  const pc = 0.98, u = Math.min(1, Math.abs(phi) / pc);
-  const tilt = 0.07 * phi * side;
-  return -Math.asin(EYE.irisR / LID_R) * Math.pow(1 - u * u, 0.75) + tilt;
-}
+export { upperLidEdge, lowerLidEdge } from './eye-opening.js';
 
 /** Lid columns: LID_COLS + 1 vertices per row, from yaw −1.5 to 1.5 rad about the eye centre. */
 export const LID_COLS = 22;
@@ -84,7 +74,7 @@ export function lidColumn(phi: number): number {
   return best;
 }
 
-/** A lid: part of a sphere shell from its edge to where it sinks under the skin. */
+/** A lid: part of a sphere shell round the eye centre from its edge to well under the skin round the opening. */
 export function buildLid(side: 1 | -1, upper: boolean): MeshPart {
   const kind = (upper ? 'lid_upper_' : 'lid_lower_') + (side > 0 ? 'l' : 'r');
   const part = newPart(kind, kind as MeshPart['kind'], 'skin');
@@ -99,8 +89,10 @@ export function buildLid(side: 1 | -1, upper: boolean): MeshPart {
       const edge = upper ? upperLidEdge(phi, side) : lowerLidEdge(phi, side);
       const far = edge + (upper ? 1.05 : -0.95);
       const pitch = edge + (far - edge) * t;
-      // the lid flares out under the brow / into the cheek so it meets the skin at a shallow angle
-      const r = LID_R + 0.0004 * Math.sin(Math.PI * Math.min(1, t * 3)) + (upper ? 0.0075 : 0.0045) * smoothstep(0.25, 1, t) ** 1.5;
+      // the upper lid: one sphere round the eye centre (the edge a little thicker): whatever part of it a closing lid
+      // brings into the opening is the same smooth convex shell; beyond the opening it lies under the orbital fill's
+      // skin. The lower lid (it moves little) flares out into the cheek so it meets the skin at a shallow angle.
+      const r = (upper ? LID_R : LID_R_LOWER + 0.0045 * smoothstep(0.25, 1, t) ** 1.5) + 0.0004 * Math.sin(Math.PI * Math.min(1, t * 3));
       const yaw = phi * side;
       const p: V3 = [c[0] + r * Math.cos(pitch) * Math.sin(yaw), c[1] + r * Math.sin(pitch), c[2] + r * Math.cos(pitch) * Math.cos(yaw)];
       row.push(pushVertex(part, p, mix3(LID_EDGE, LID, smoothstep(0, 0.2, t))));
@@ -117,5 +109,12 @@ export function buildLid(side: 1 | -1, upper: boolean): MeshPart {
     rim.push(pushVertex(part, [c[0] + r * Math.cos(edge) * Math.sin(yaw), c[1] + r * Math.sin(edge), c[2] + r * Math.cos(edge) * Math.cos(yaw)], LID_EDGE));
   }
   gridQuads(part, [rim, idx[0]], false);
+  // one orientation for all four lids (the grid's winding flips with the side and with upper/lower): the shell
+  // faces away from the eye centre and its rim toward the opening, so the lids can be drawn front-faced
+  if ((side > 0) === upper) {
+    for (let k = 0; k < part.indices.length; k += 3) {
+      const t = part.indices[k + 1]; part.indices[k + 1] = part.indices[k + 2]; part.indices[k + 2] = t;
+    }
+  }
   return part;
 }

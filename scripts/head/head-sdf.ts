@@ -1,6 +1,7 @@
 // The head's shape as a smooth signed-distance field: skull, brow, eye sockets, nose, cheekbones, jaw, chin, neck.
 import { type V3, sdEllipsoid, sdCapsule, sdSphere, smin, ssub } from './sdf.js';
 import { EYE } from './landmarks.js';
+import { orbitalFill } from './eye-opening.js';
 
 function mirror(p: V3): V3 {
   return [Math.abs(p[0]), p[1], p[2]];
@@ -31,5 +32,7 @@ export function headSdf(p: V3): number {
   d = smin(d, nose, 0.007);
   // eye sockets (the eyeball and lids sit in them)
   d = ssub(d, sdEllipsoid(q, [EYE.x + 0.0015, EYE.y - 0.003, 0.0738], [0.0172, 0.0098, 0.0098]), 0.019);
+  // the skin wraps the lids round the opening instead of ending in the socket's steep wall
+  d = smin(d, orbitalFill(q, 1), 0.006);
   return d;
 }

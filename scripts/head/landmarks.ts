@@ -2,8 +2,10 @@
 // Sizes are an average adult chosen so the FAPU match the core's defaults: ES0 63 mm, ENS0 40 mm, MNS0 22 mm, MW0 50 mm, IRISD0 11 mm.
 
 export const EYE = { x: 0.0315, y: 0, cz: 0.058, r: 0.012, irisR: 0.0055, pupilR: 0.002 };
-/** Eyelid shell radius around the eyeball centre. */
-export const LID_R = 0.0136;
+/** Upper eyelid shell radius around the eyeball centre: 2.1 mm off the eyeball, so the straight path a morph target moves the lid along stays clear of the cornea (12.8 mm) even half closed. */
+export const LID_R = 0.0141;
+/** Lower eyelid shell radius: inside the upper lid's, so a closed upper lid lies over the lower lid. */
+export const LID_R_LOWER = 0.0137;
 /** Nose base (FDP 9.15) height: ENS0 below the eye line. */
 export const NOSE_BASE_Y = -0.040;
 /** Stomion: lips in contact (FDP 2.2 = 2.3 at neutral), MNS0 below the nose base. */

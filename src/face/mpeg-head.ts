@@ -16,8 +16,8 @@ import { blendMorphs, createMorphBlend, morphDelta, type MorphBlend } from './mo
 
 const AU = 1e-5;
 
-/** Thin shells (eyelids, ears) are seen from both sides; closed surfaces only from outside. */
-const THIN = /^(lid_|ear_|lids_ears|skin_lips)/;
+/** Thin shells (ears, the lips' skin) are seen from both sides; closed surfaces and the eyelid shells (`lid_shells`: oriented outward, their rims closing on the eyeball) only from outside. */
+const THIN = /^(ear_|skin_lips)/;
 
 function faceMaterial(name: string, old: Material, mesh: string): Material {
   switch (name) {

@@ -65,6 +65,33 @@ describe.skipIf(!existsSync(CHROMIUM_PATH))('MPEG-4 head in the browser', () => 
     await p.context().close();
   }, 60000);
 
+  it('the eyelid shells drawn front-faced show no holes: the same pixels as drawn from both sides, in every view, lids open, half and fully closed, wide open, eyeballs turned', async () => {
+    const shots: Array<[string, Record<string, number>]> = [
+      ['front', {}], ['three-quarter', { 19: 1024, 20: 1024, 21: 160, 22: 160 }],
+      ['eyes', {}], ['eyes', { 19: 512, 20: 512 }], ['eyes', { 19: 1024, 20: 1024, 21: 160, 22: 160 }], ['eyes', { 19: -1024, 20: -1024, 21: -1024, 22: -1024 }],
+      ['eyes', { 19: 1024, 20: 1024, 21: 1024, 22: 1024 }], ['eyes', { 23: 40000, 24: 40000, 25: 40000, 26: 40000 }],
+      ['eyes-3q', { 19: 512, 20: 512, 23: -40000, 24: -40000, 25: -40000, 26: -40000 }], ['eyes-3q', { 19: 1024, 20: 1024, 21: 160, 22: 160 }],
+      ['eyes-3q', { 23: 40000, 24: 40000, 25: -40000, 26: -40000 }],
+    ];
+    for (const [view, faps] of shots) {
+      const side = (s: number) => page.evaluate((v) => {
+        const h = (window as any).labbraHead;
+        let n = 0;
+        h.head.object.traverse((o: any) => { if (o.isMesh && o.name === 'lid_shells') { o.material.side = v; o.material.needsUpdate = true; n++; } });
+        return n;
+      }, s);
+      expect(await side(0)).toBe(1); // FrontSide, as MpegHead draws them
+      await page.evaluate(([v, f]) => { const h = (window as any).labbraHead; h.setView(v); h.faps(f); }, [view, faps] as const);
+      const front = (await page.locator('canvas').screenshot()).toString('base64');
+      await side(2); // DoubleSide: anything seen through a hole would be the lid's back face
+      const diff = await page.evaluate((url) => (window as any).labbraHead.compareWithGolden(url), `data:image/png;base64,${front}`);
+      await side(0);
+      // a few pixels at a silhouette may show the skin behind where the back face was seen (looked at: skin, not background or eyeball)
+      expect(diff.fracOver * diff.width * diff.height, `${view} ${JSON.stringify(faps)}`).toBeLessThanOrEqual(8);
+    }
+    await page.evaluate(() => (window as any).labbraHead.neutral());
+  }, 60000);
+
   it('mouth opening is ordered /a/ > /i/ > /m/ ≈ neutral, and /i/ is wider than /u/', () => {
     const f = (k: string) => mouth[`${k}@front`];
     expect(f('a1').dark).toBeGreaterThan(1000);

@@ -1,0 +1,67 @@
+// The palpebral opening of the generated head (MPEG-4 neutral face: lid edges tangent to the iris, FDP 3.1–3.12) and the skin that wraps the lids round it (the orbital fill).
+import type { V3 } from './sdf.js';
+import { smoothstep, smin } from './sdf.js';
+import { EYE, LID_R, LID_R_LOWER } from './landmarks.js';
+
+/** Yaw (rad, times the side, positive toward the ear) of the canthi, where the lid edges meet. */
+export const CANTHUS = 0.98;
+
+/** Upper lid edge pitch (rad) at yaw phi: tangent to the iris top at phi = 0, closed beyond the canthi. */
+export function upperLidEdge(phi: number, _side: 1 | -1): number {
+  const u = Math.min(1, Math.abs(phi) / CANTHUS);
+  const tilt = 0.07 * phi; // outer canthus a little higher (on both eyes: phi is toward the ear on both)
+  return Math.asin(EYE.irisR / LID_R) * Math.pow(1 - u * u, 0.55) + tilt;
+}
+
+/** Lower lid edge pitch (rad) at yaw phi: tangent to the iris bottom at phi = 0. */
+export function lowerLidEdge(phi: number, _side: 1 | -1): number {
+  const u = Math.min(1, Math.abs(phi) / CANTHUS);
+  const tilt = 0.07 * phi;
+  return -Math.asin(EYE.irisR / LID_R_LOWER) * Math.pow(1 - u * u, 0.75) + tilt;
+}
+
+/**
+ * Share of the full closing rotation a lid column at yaw phi takes: the lids' opening there over the opening at
+ * the middle, so a fully closed upper lid lands on the lower lid's edge all along (a curved lash line meeting the
+ * canthi, which do not move).
+ */
+export function closingShare(phi: number, side: 1 | -1): number {
+  return (upperLidEdge(phi, side) - lowerLidEdge(phi, side)) / (upperLidEdge(0, side) - lowerLidEdge(0, side));
+}
+
+/** Radius (m, from the eye centre) of the skin over the upper lid round the opening: just over the upper lid shell. */
+export const FILL_R = LID_R + 0.00015;
+/** How far (rad) the skin's opening reaches above the upper lid edge: the upper lid seen at rest. */
+const BAND_UP = 0.11;
+const OPEN_YAW = CANTHUS + 0.05;
+
+/**
+ * Signed angular distance (rad) of a direction (yaw times the side, pitch) outside the skin's opening above the
+ * lower lid's edge (negative inside; below that edge, where the lower lid shell and the cheek are, always negative).
+ */
+export function outsideOpening(phi: number, pitch: number, side: 1 | -1): number {
+  const u = Math.min(1, Math.abs(phi) / CANTHUS);
+  const top = upperLidEdge(phi, side) + BAND_UP * (1 - 0.6 * u * u);
+  const dv = pitch - top, dh = Math.abs(phi) - OPEN_YAW;
+  return Math.min(-smin(-dv, -dh, 0.06), pitch - lowerLidEdge(phi, side)); // smooth max: rounded canthi
+}
+
+/**
+ * Distance-like field of the orbital fill over the upper lid of the eye on `side` (negative inside): a shell round
+ * the eye centre at FILL_R above and beside the opening, fading 0.3–0.6 rad away from it (it only fills the brow's
+ * undercut), sinking inside the opening and below the lower lid's edge (where the lids and the eyeball cover it),
+ * so the skin wraps the upper lid along a curve instead of ending in the socket's steep wall under the brow.
+ */
+export function orbitalFill(p: V3, side: 1 | -1): number {
+  const x = p[0] - side * EYE.x, y = p[1] - EYE.y, z = p[2] - EYE.cz;
+  const r = Math.hypot(x, y, z);
+  if (r < 1e-6) return -FILL_R;
+  if (z < -0.004) return r; // behind the eye: no fill (the head is there anyway)
+  const pitch = Math.asin(y / r), phi = Math.atan2(x, z) * side;
+  const d = outsideOpening(phi, pitch, side);
+  if (d > 0.6) return r;
+  // beyond 0.3–0.6 rad from the opening the shell fades (brow and temple stand out further there); inside the
+  // opening it sinks, gently at first, so the skin meets the upper lid at a shallow angle
+  const rs = d >= 0 ? FILL_R * (1 - smoothstep(0.3, 0.6, d)) : FILL_R - 0.0012 * smoothstep(0, -0.12, d) - 0.0093 * smoothstep(-0.08, -0.25, d);
+  return r - rs;
+}
