@@ -1,9 +1,13 @@
-// The committed head's eyelids (FAPs 19–22, FDP group 3): lid shells facing outward (drawn front-faced), a closing upper lid that stays clear of the eyeball along its whole morph path and closes onto the lower lid's edge.
+// The head's eyelids (FAPs 19–22, FDP group 3): lid shells facing outward (drawn front-faced), a closing upper lid that stays clear of the eyeball along its whole morph path, closes onto the lower lid's edge and stays under the skin outside the opening.
 import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import type { BufferAttribute, Mesh } from 'three';
 import { MpegHead } from '../../src/face/mpeg-head.js';
+import { buildLid, eyeCentre } from '../../scripts/head/eyes.js';
+import { headSdf } from '../../scripts/head/head-sdf.js';
+import { outsideOpening } from '../../scripts/head/eye-opening.js';
+import { fapDisplacement, type DeformAnchors } from '../../scripts/head/deform.js';
 
 const GLB = 'models/head.glb';
 let head: MpegHead;
@@ -97,6 +101,28 @@ describe('eyelids of models/head.glb', () => {
       const y = s.position[1] + influence * d[3 * s.vertex + 1];
       expect((s.position[1] - y) * 1000).toBeCloseTo(head.measures.IRISD0, 1);
       expect(Math.abs(y - head.meta.fdp[low].position[1])).toBeLessThan(0.0003);
+    }
+  });
+});
+
+describe('eyelids of the generator', () => {
+  it('the upper lid shell stays under the skin outside the skin\'s opening, open, half and fully closed (no straight lid edge against the brow)', () => {
+    const out: V = [0, 0, 0];
+    for (const side of [1, -1] as const) {
+      const part = buildLid(side, true), c = eyeCentre(side), fap = side > 0 ? 19 : 20;
+      let checked = 0;
+      for (let i = 0; i < part.positions.length / 3; i++) {
+        const p0: V = [part.positions[3 * i], part.positions[3 * i + 1], part.positions[3 * i + 2]];
+        fapDisplacement(fap, 0.011, { p: p0, part: part.kind, lower: 0 }, {} as DeformAnchors, out);
+        for (const t of [0, 0.25, 0.5, 0.75, 1]) {
+          const p: V = [p0[0] + t * out[0], p0[1] + t * out[1], p0[2] + t * out[2]];
+          const rel = sub(p, c), r = len(rel);
+          if (outsideOpening(Math.atan2(rel[0], rel[2]) * side, Math.asin(rel[1] / r), side) < 0.02) continue;
+          expect(headSdf(p)).toBeLessThan(0.0001);
+          checked++;
+        }
+      }
+      expect(checked).toBeGreaterThan(500);
     }
   });
 });
