@@ -31,8 +31,9 @@ export function closingShare(phi: number, side: 1 | -1): number {
 
 /** Radius (m, from the eye centre) of the skin over the upper lid round the opening: just over the upper lid shell. */
 export const FILL_R = LID_R + 0.00015;
-/** How far (rad) the skin's opening reaches above the upper lid edge: the upper lid seen at rest. */
-const BAND_UP = 0.11;
+const FILL_R_LOWER = LID_R_LOWER + 0.00015;
+/** How far (rad) the skin's opening reaches above the upper lid edge and below the lower one: the lids seen at rest. */
+const BAND_UP = 0.11, BAND_DOWN = 0.22;
 const OPEN_YAW = CANTHUS + 0.05;
 
 /**
@@ -42,8 +43,9 @@ const OPEN_YAW = CANTHUS + 0.05;
 export function outsideOpening(phi: number, pitch: number, side: 1 | -1): number {
   const u = Math.min(1, Math.abs(phi) / CANTHUS);
   const top = upperLidEdge(phi, side) + BAND_UP * (1 - 0.6 * u * u);
-  const dv = pitch - top, dh = Math.abs(phi) - OPEN_YAW;
-  return Math.min(-smin(-dv, -dh, 0.06), pitch - lowerLidEdge(phi, side)); // smooth max: rounded canthi
+  const bottom = lowerLidEdge(phi, side) - BAND_DOWN * (1 - 0.5 * u * u);
+  const dv = Math.max(pitch - top, bottom - pitch), dh = Math.abs(phi) - OPEN_YAW;
+  return -smin(-dv, -dh, 0.06); // smooth max: rounded canthi
 }
 
 /**
@@ -59,9 +61,12 @@ export function orbitalFill(p: V3, side: 1 | -1): number {
   if (z < -0.004) return r; // behind the eye: no fill (the head is there anyway)
   const pitch = Math.asin(y / r), phi = Math.atan2(x, z) * side;
   const d = outsideOpening(phi, pitch, side);
-  if (d > 0.6) return r;
+  if (d > 0.85) return r;
   // beyond 0.3–0.6 rad from the opening the shell fades (brow and temple stand out further there); inside the
   // opening it sinks, gently at first, so the skin meets the upper lid at a shallow angle
-  const rs = d >= 0 ? FILL_R * (1 - smoothstep(0.3, 0.6, d)) : FILL_R - 0.0012 * smoothstep(0, -0.12, d) - 0.0093 * smoothstep(-0.08, -0.25, d);
+  // over the upper lid's shell down to the lower lid's edge, over the lower lid's below it (a closed upper lid never
+  // reaches below that edge; beyond the canthi each lid shell lies under its own part)
+  const shell = FILL_R_LOWER + (FILL_R - FILL_R_LOWER) * smoothstep(-0.12, 0, pitch - lowerLidEdge(phi, side));
+  const rs = d >= 0 ? shell * (1 - smoothstep(0.55, 0.85, d)) : shell - 0.0012 * smoothstep(0, -0.12, d) - 0.0093 * smoothstep(-0.08, -0.25, d);
   return r - rs;
 }

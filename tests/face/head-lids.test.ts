@@ -106,10 +106,10 @@ describe('eyelids of models/head.glb', () => {
 });
 
 describe('eyelids of the generator', () => {
-  it('the upper lid shell stays under the skin outside the skin\'s opening, open, half and fully closed (no straight lid edge against the brow)', () => {
+  it('the lid shells stay under the skin outside the skin\'s opening, open, half and fully closed (no straight lid edge against the brow, no lid flare against the cheek)', () => {
     const out: V = [0, 0, 0];
-    for (const side of [1, -1] as const) {
-      const part = buildLid(side, true), c = eyeCentre(side), fap = side > 0 ? 19 : 20;
+    for (const [side, upper] of [[1, true], [-1, true], [1, false], [-1, false]] as const) {
+      const part = buildLid(side, upper), c = eyeCentre(side), fap = (upper ? 19 : 21) + (side > 0 ? 0 : 1);
       let checked = 0;
       for (let i = 0; i < part.positions.length / 3; i++) {
         const p0: V = [part.positions[3 * i], part.positions[3 * i + 1], part.positions[3 * i + 2]];
@@ -117,7 +117,7 @@ describe('eyelids of the generator', () => {
         for (const t of [0, 0.25, 0.5, 0.75, 1]) {
           const p: V = [p0[0] + t * out[0], p0[1] + t * out[1], p0[2] + t * out[2]];
           const rel = sub(p, c), r = len(rel);
-          if (outsideOpening(Math.atan2(rel[0], rel[2]) * side, Math.asin(rel[1] / r), side) < 0.02) continue;
+          if (outsideOpening(Math.atan2(rel[0], rel[2]) * side, Math.asin(rel[1] / r), side) < 0.04) continue; // 0.04 rad outside the opening: the thicker lid edge may touch the skin right at it
           expect(headSdf(p)).toBeLessThan(0.0001);
           checked++;
         }
