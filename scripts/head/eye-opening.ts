@@ -29,17 +29,14 @@ export function closingShare(phi: number, side: 1 | -1): number {
   return (upperLidEdge(phi, side) - lowerLidEdge(phi, side)) / (upperLidEdge(0, side) - lowerLidEdge(0, side));
 }
 
-/** Radius (m, from the eye centre) of the skin over the upper lid round the opening: just over the upper lid shell. */
+/** Radius (m, from the eye centre) of the skin round the opening: just over the upper lid shell above the lower lid's edge, just over the lower lid shell below it. */
 export const FILL_R = LID_R + 0.00015;
-const FILL_R_LOWER = LID_R_LOWER + 0.00015;
+export const FILL_R_LOWER = LID_R_LOWER + 0.00015;
 /** How far (rad) the skin's opening reaches above the upper lid edge and below the lower one: the lids seen at rest. */
 const BAND_UP = 0.11, BAND_DOWN = 0.22;
 const OPEN_YAW = CANTHUS + 0.05;
 
-/**
- * Signed angular distance (rad) of a direction (yaw times the side, pitch) outside the skin's opening above the
- * lower lid's edge (negative inside; below that edge, where the lower lid shell and the cheek are, always negative).
- */
+/** Signed angular distance (rad) of a direction (yaw times the side, pitch) outside the skin's opening (negative inside). */
 export function outsideOpening(phi: number, pitch: number, side: 1 | -1): number {
   const u = Math.min(1, Math.abs(phi) / CANTHUS);
   const top = upperLidEdge(phi, side) + BAND_UP * (1 - 0.6 * u * u);
@@ -49,10 +46,10 @@ export function outsideOpening(phi: number, pitch: number, side: 1 | -1): number
 }
 
 /**
- * Distance-like field of the orbital fill over the upper lid of the eye on `side` (negative inside): a shell round
- * the eye centre at FILL_R above and beside the opening, fading 0.3–0.6 rad away from it (it only fills the brow's
- * undercut), sinking inside the opening and below the lower lid's edge (where the lids and the eyeball cover it),
- * so the skin wraps the upper lid along a curve instead of ending in the socket's steep wall under the brow.
+ * Distance-like field of the orbital fill of the eye on `side` (negative inside): a shell round the eye centre just
+ * over the lid shells all round the opening, fading 0.55–0.85 rad away from it (it only fills the socket: the
+ * brow's undercut, the cheek's step under the eye), sinking inside the opening (where the lids and the eyeball
+ * cover it), so the skin wraps the lids along a curve instead of ending in the socket's steep walls.
  */
 export function orbitalFill(p: V3, side: 1 | -1): number {
   const x = p[0] - side * EYE.x, y = p[1] - EYE.y, z = p[2] - EYE.cz;
@@ -62,10 +59,10 @@ export function orbitalFill(p: V3, side: 1 | -1): number {
   const pitch = Math.asin(y / r), phi = Math.atan2(x, z) * side;
   const d = outsideOpening(phi, pitch, side);
   if (d > 0.85) return r;
-  // beyond 0.3–0.6 rad from the opening the shell fades (brow and temple stand out further there); inside the
-  // opening it sinks, gently at first, so the skin meets the upper lid at a shallow angle
   // over the upper lid's shell down to the lower lid's edge, over the lower lid's below it (a closed upper lid never
-  // reaches below that edge; beyond the canthi each lid shell lies under its own part)
+  // reaches below that edge; beyond the canthi each lid shell lies under its own part); beyond 0.55–0.85 rad from
+  // the opening it fades (brow, cheek and temple stand out further there); inside the opening it sinks, gently at
+  // first, so the skin meets the lids at a shallow angle
   const shell = FILL_R_LOWER + (FILL_R - FILL_R_LOWER) * smoothstep(-0.12, 0, pitch - lowerLidEdge(phi, side));
   const rs = d >= 0 ? shell * (1 - smoothstep(0.55, 0.85, d)) : shell - 0.0012 * smoothstep(0, -0.12, d) - 0.0093 * smoothstep(-0.08, -0.25, d);
   return r - rs;

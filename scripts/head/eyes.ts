@@ -89,9 +89,8 @@ export function buildLid(side: 1 | -1, upper: boolean): MeshPart {
       const edge = upper ? upperLidEdge(phi, side) : lowerLidEdge(phi, side);
       const far = edge + (upper ? 1.05 : -0.95);
       const pitch = edge + (far - edge) * t;
-      // the upper lid: one sphere round the eye centre (the edge a little thicker): whatever part of it a closing lid
-      // brings into the opening is the same smooth convex shell; beyond the opening it lies under the orbital fill's
-      // skin. The lower lid (it moves little) flares out into the cheek so it meets the skin at a shallow angle.
+      // each lid one sphere round the eye centre (the edge a little thicker): whatever part of it a closing lid
+      // brings into the opening is the same smooth convex shell; beyond the opening it lies under the orbital fill's skin
       const r = (upper ? LID_R : LID_R_LOWER) + 0.0004 * Math.sin(Math.PI * Math.min(1, t * 3));
       const yaw = phi * side;
       const p: V3 = [c[0] + r * Math.cos(pitch) * Math.sin(yaw), c[1] + r * Math.sin(pitch), c[2] + r * Math.cos(pitch) * Math.cos(yaw)];
