@@ -3,6 +3,7 @@ import {
   Color, FrontSide, LinearSRGBColorSpace, NoToneMapping, ShaderMaterial, SRGBColorSpace, Vector3,
   type Camera, type Light, type Object3D, type Scene, type Side, type WebGLProgramParametersWithUniforms, type WebGLRenderer,
 } from 'three';
+import { ENCODE_SRGB_GLSL } from './srgb-fit.js';
 
 const vertexShader = /* glsl */ `
 #include <common>
@@ -18,11 +19,8 @@ uniform vec3 keyDir;
 varying float vSpec;
 #endif
 #if defined( VERTEX_OUTPUT ) && ! defined( encodeSRGB )
-// IEC 61966-2-1 sRGB transfer, per vertex: the fragment shader then only writes the interpolated colour
-vec3 encodeSRGB( vec3 c ) {
-  return mix( pow( c, vec3( 0.41666 ) ) * 1.055 - vec3( 0.055 ), c * 12.92, vec3( lessThanEqual( c, vec3( 0.0031308 ) ) ) );
-}
-#endif
+// IEC 61966-2-1 sRGB transfer, per vertex (src/face/srgb-fit.ts): the fragment shader then only writes the interpolated colour
+${ENCODE_SRGB_GLSL}#endif
 
 void main() {
   #include <color_vertex>
