@@ -1,11 +1,14 @@
-// Dev tool (not CI): render cost of two head.glb files on the same bench page (head-bench.html, 640×480, SwiftShader), loaded alternately: fps and Chromium CPU per frame medians, so a geometry change is measured apart from the load on the machine.
-// Usage: npx tsx scripts/head/ab-bench.ts OLD.glb NEW.glb   (ROUNDS=6 by default; e.g. git show HEAD~1:models/head.glb > /tmp/old.glb)
+// Dev tool (not CI): render cost of two heads on the bench page (head-bench.html, 640×480, SwiftShader), loaded alternately: fps and Chromium CPU per frame medians, so a change is measured apart from the load on the machine.
+// Usage: npx tsx scripts/head/ab-bench.ts OLD.glb NEW.glb   (two head.glb files on today's page; e.g. git show HEAD~1:models/head.glb > /tmp/old.glb)
+//        npx tsx scripts/head/ab-bench.ts --commit REV        (the page and head.glb of commit REV, built from a git worktree, against the work tree's)
+// ROUNDS=6 by default.
 import { createServer, type Server } from 'node:http';
 import { readFile } from 'node:fs/promises';
 import { extname, join } from 'node:path';
 import type { AddressInfo } from 'node:net';
 import { build } from 'vite';
-import { readFileSync } from 'node:fs';
+import { existsSync, readFileSync, symlinkSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
 import { chromiumCpuMs } from '../bench/chromium-cpu.js';
 import { median } from '../bench/measure.js';
 import { startE2e } from '../../tests/e2e/harness.js';
@@ -15,12 +18,17 @@ const TYPES: Record<string, string> = { '.html': 'text/html', '.js': 'text/javas
 type Name = 'old' | 'new';
 interface Run { fps: number; cpu: number; firstFrameMs: number }
 
-/** The built bench page, with /models/head.glb answered from `glb`. */
-async function serve(glb: Buffer): Promise<{ server: Server; url: string }> {
+/** A production build of the bench page of the sources under `root`, into `out`. */
+async function buildPage(root: string, out: string): Promise<void> {
+  await build({ configFile: false, root, base: '/', logLevel: 'error', build: { outDir: out, emptyOutDir: true, rollupOptions: { input: join(root, 'head-bench.html') } } });
+}
+
+/** The bench page built into `out`, with /models/head.glb answered from `glb`. */
+async function serve(glb: Buffer, out = OUT): Promise<{ server: Server; url: string }> {
   const server = createServer((req, res) => {
     const p = decodeURIComponent((req.url ?? '/').split('?')[0]);
     if (p === '/models/head.glb') { res.writeHead(200, { 'content-type': TYPES['.glb'] }); res.end(glb); return; }
-    const path = join(OUT, p);
+    const path = join(out, p);
     readFile(path).then((b) => { res.writeHead(200, { 'content-type': TYPES[extname(path)] ?? 'application/octet-stream' }); res.end(b); },
       () => { res.writeHead(404); res.end(); });
   });
@@ -30,13 +38,26 @@ async function serve(glb: Buffer): Promise<{ server: Server; url: string }> {
 
 
 
-const [oldPath, newPath] = process.argv.slice(2);
-if (!oldPath || !newPath) {
-  console.error('usage: npx tsx scripts/head/ab-bench.ts OLD.glb NEW.glb (two head.glb files made by npm run build:head)');
+const args = process.argv.slice(2);
+let servers: Record<Name, { server: Server; url: string }>;
+if (args[0] === '--commit' && args[1]) {
+  // the old page and head from a worktree of that commit (its node_modules: this one's)
+  const tree = `/tmp/labbra-ab-${args[1].replace(/[^\w.-]/g, '_')}`;
+  if (!existsSync(tree)) {
+    execFileSync('git', ['worktree', 'add', '--detach', tree, args[1]], { stdio: 'inherit' });
+    symlinkSync(join(process.cwd(), 'node_modules'), join(tree, 'node_modules'));
+  }
+  await buildPage(tree, `${OUT}-old`);
+  await buildPage(process.cwd(), OUT);
+  servers = { old: await serve(readFileSync(join(tree, 'models/head.glb')), `${OUT}-old`), new: await serve(readFileSync('models/head.glb')) };
+  console.log(`old: commit ${args[1]} (worktree ${tree}; remove with git worktree remove --force ${tree}); new: the work tree`);
+} else if (args.length === 2) {
+  await buildPage(process.cwd(), OUT);
+  servers = { old: await serve(readFileSync(args[0])), new: await serve(readFileSync(args[1])) };
+} else {
+  console.error('usage: npx tsx scripts/head/ab-bench.ts OLD.glb NEW.glb | --commit REV');
   process.exit(2);
 }
-await build({ configFile: false, root: process.cwd(), base: '/', logLevel: 'error', build: { outDir: OUT, emptyOutDir: true, rollupOptions: { input: 'head-bench.html' } } });
-const servers: Record<Name, { server: Server; url: string }> = { old: await serve(readFileSync(oldPath)), new: await serve(readFileSync(newPath)) };
 const e2e = await startE2e();
 try {
   const page = await e2e.page(640, 480);
