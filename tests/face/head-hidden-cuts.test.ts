@@ -1,17 +1,13 @@
 // The committed head leaves out geometry no viewpoint sees (issue 5: software WebGL pays per triangle): the back of each eyeball stays hidden behind the lids at the eyeball slider's extremes, the teeth still reach past the lip corners, and the whole head keeps within the triangle goal.
-import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { BufferAttribute, Mesh } from 'three';
-import { MpegHead } from '../../src/face/mpeg-head.js';
+import type { MpegHead } from '../../src/face/mpeg-head.js';
+import { loadCommittedHead } from './committed-head.js';
 
-const GLB = 'models/head.glb';
 let head: MpegHead;
 
 beforeAll(async () => {
-  const b = readFileSync(GLB);
-  const r = await MpegHead.parse(b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength), GLB);
-  if (!r.ok) throw new Error(JSON.stringify(r.errors));
-  head = r.value;
+  head = await loadCommittedHead();
 });
 
 /** Angle (rad) between +z and p − c. */

@@ -1,23 +1,19 @@
 // The head's eyelids (FAPs 19–22, FDP group 3): lid shells facing outward (drawn front-faced), a closing upper lid that stays clear of the eyeball along its whole morph path, closes onto the lower lid's edge and stays under the skin outside the opening.
-import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import type { BufferAttribute, Mesh } from 'three';
-import { MpegHead } from '../../src/face/mpeg-head.js';
+import type { MpegHead } from '../../src/face/mpeg-head.js';
+import { loadCommittedHead } from './committed-head.js';
 import { buildLid, eyeCentre } from '../../scripts/head/eyes.js';
 import { headSdf } from '../../scripts/head/head-sdf.js';
 import { outsideOpening } from '../../scripts/head/eye-opening.js';
 import { fapDisplacement, type DeformAnchors } from '../../scripts/head/deform.js';
 
-const GLB = 'models/head.glb';
 let head: MpegHead;
 let lids: Mesh;
 
 beforeAll(async () => {
-  const b = readFileSync(GLB);
-  const r = await MpegHead.parse(b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength), GLB);
-  if (!r.ok) throw new Error(JSON.stringify(r.errors));
-  head = r.value;
+  head = await loadCommittedHead();
   head.object.traverse((o) => { if (o.name === 'lid_shells') lids = o as Mesh; });
 });
 

@@ -1,13 +1,12 @@
 // The open mouth's shape from the committed head's morph data: the inner-lip gap tapers to sealed corners (FDP 2.4/2.5), a lens, not a box (issue 5).
-import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import fc from 'fast-check';
 import type { Mesh } from 'three';
 import { createFapFrame, type FapFrame } from '../../src/core/fap.js';
 import { visemeFapFrame } from '../../src/core/viseme-frame.js';
-import { MpegHead } from '../../src/face/mpeg-head.js';
+import type { MpegHead } from '../../src/face/mpeg-head.js';
+import { loadCommittedHead } from './committed-head.js';
 
-const GLB = 'models/head.glb';
 let head: MpegHead;
 /** The doubled slit vertices of the lip mesh: [upper, lower] pairs at the same rest position, left to right. */
 let pairs: Array<[number, number]>;
@@ -15,10 +14,7 @@ let lips: Mesh;
 let halfW: number;
 
 beforeAll(async () => {
-  const b = readFileSync(GLB);
-  const r = await MpegHead.parse(b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength), GLB);
-  if (!r.ok) throw new Error(JSON.stringify(r.errors));
-  head = r.value;
+  head = await loadCommittedHead();
   const up = head.meta.fdp['2.2'];
   lips = head.object.getObjectByName(up.mesh) as Mesh;
   const P = lips.geometry.attributes.position;
