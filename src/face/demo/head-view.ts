@@ -3,9 +3,6 @@ import { Color, PerspectiveCamera, Scene, SRGBColorSpace, type WebGLRenderer } f
 import { createThreePointLights } from '../lights.js';
 import type { MpegHead } from '../mpeg-head.js';
 import { createOpaqueRenderer } from '../opaque-renderer.js';
-import { isSoftwareWebGl } from '../software-webgl.js';
-
-export { isSoftwareWebGl };
 
 export type HeadViewName = 'front' | 'three-quarter' | 'mouth' | 'mouth-side' | 'mouth-3q' | 'eyes' | 'eyes-3q';
 
