@@ -1,4 +1,4 @@
-// Error-bounded mesh simplification of the static skin (scalp, back of the head, neck) by half-edge collapses with quadric error metrics (Garland & Heckbert 1997), so software WebGL draws fewer vertices where nothing is seen in detail.
+// Error-bounded mesh simplification of the skin by half-edge collapses with quadric error metrics (Garland & Heckbert 1997): the static skin (scalp, back of the head, neck), and the moving skin away from the mouth and eyes where every FAP target stays within a tolerance, so software WebGL draws fewer triangles where nothing is seen in detail.
 import type { MeshData } from './split.js';
 
 export interface DecimateOptions {
