@@ -6,14 +6,12 @@
 // soon as it can), and a visitor who clicks Speak as soon as the head shows (click → sound). Bytes = what the server sent.
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, rmSync, symlinkSync } from 'node:fs';
-import { createServer, type Server } from 'node:http';
-import type { AddressInfo } from 'node:net';
-import { readFile } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
-import { extname, join, resolve } from 'node:path';
+import { join, resolve } from 'node:path';
 import { chromium } from 'playwright-core';
 import { build } from 'vite';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../../tests/e2e/harness.js';
+import { FIRST_SOUND_HOOK, serveSite, type Site } from './first-sound-site.js';
 import { median } from './measure.js';
 
 /** The layout commit of issue 13, just before the per-language voice data: its site fetches the whole espeak-ng.data. */
@@ -25,52 +23,13 @@ const arg = (name: string, fallback: string): string => {
 const oldRev = arg('--old', DEFAULT_OLD);
 const RUNS = Number(arg('--runs', '5'));
 const root = resolve(import.meta.dirname, '../..');
-const TYPES: Record<string, string> = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.glb': 'model/gltf-binary', '.svg': 'image/svg+xml', '.json': 'application/json' };
-
 type Name = 'old' | 'new';
-interface Site { server: Server; url: string; bytes: number }
 interface Run { firstSoundMs: number; bytes: number; clickToSoundMs: number; headMs: number }
 
 /** The demo site of the sources under `tree`, built with their own vite.config.ts. */
 async function buildSite(tree: string, outDir: string): Promise<void> {
   await build({ root: tree, configFile: join(tree, 'vite.config.ts'), logLevel: 'error', build: { outDir, emptyOutDir: true } });
 }
-
-/** A static server as a host would be set up: hashed assets immutable, pages revalidated, no compression; counts bytes sent. */
-async function serve(dir: string): Promise<Site> {
-  const site: Site = { server: undefined as unknown as Server, url: '', bytes: 0 };
-  site.server = createServer(async (req, res) => {
-    const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
-    const file = join(dir, path.endsWith('/') ? `${path}index.html` : path);
-    try {
-      const body = await readFile(file);
-      res.writeHead(200, {
-        'content-type': TYPES[extname(file)] ?? 'application/octet-stream',
-        'content-length': body.length,
-        'cache-control': path.startsWith('/assets/') ? 'public, max-age=31536000, immutable' : 'no-cache',
-      });
-      res.end(body);
-      site.bytes += body.length;
-    } catch {
-      res.writeHead(404).end();
-    }
-  });
-  await new Promise<void>((ok) => site.server.listen(0, '127.0.0.1', () => ok()));
-  site.url = `http://127.0.0.1:${(site.server.address() as AddressInfo).port}/`;
-  return site;
-}
-
-/** Records the first scheduled sound in the page: `window.__firstSound` in ms since the navigation started. */
-const FIRST_SOUND_HOOK = `(() => {
-  const start = AudioBufferSourceNode.prototype.start;
-  AudioBufferSourceNode.prototype.start = function (when, ...rest) {
-    if (window.__firstSound === undefined && this.buffer && this.buffer.duration > 0.05) {
-      const ahead = Math.max(0, (when ?? 0) - this.context.currentTime);
-      window.__firstSound = performance.now() + ahead * 1000;
-    }
-    return start.call(this, when, ...rest);
-  };
-})()`;
 
 /** One cold visit in a fresh profile: either `?speak=1`, or a click on Speak as soon as the head shows. */
 async function visit(site: Site, how: 'link' | 'click'): Promise<{ firstSoundMs: number; bytes: number; clickMs: number; headMs: number }> {
@@ -112,7 +71,7 @@ if (!existsSync(tree)) {
 const out = { old: join(tmpdir(), 'labbra-first-sound-old-site'), new: join(tmpdir(), 'labbra-first-sound-new-site') };
 await buildSite(tree, out.old);
 await buildSite(root, out.new);
-const sites: Record<Name, Site> = { old: await serve(out.old), new: await serve(out.new) };
+const sites: Record<Name, Site> = { old: await serveSite(out.old), new: await serveSite(out.new) };
 console.log(`old: commit ${oldRev} (worktree ${tree}; remove with git worktree remove --force ${tree}); new: the work tree`);
 
 try {

@@ -117,8 +117,21 @@ async function showFace(source: FaceSource, name: string): Promise<boolean> {
   faceInfo.textContent = describeFace(face, name);
   return true;
 }
-// The head is up: fetch the voice of the page's language now, so the first Speak is quick (issue 13).
-void showFace(headUrl, 'models/head.glb').then((shown) => shown && preloadVoice(voices, voiceSelect.value, fillVoices));
+/** When the first face was shown and had drawn a frame, and when the first synthesis was ready (the test hook shows them; issue 13, first sound). */
+const firstSound = { synthesized: -1, faceShown: -1, played: -1 };
+/** A frame drawn by the render loop (the face, once it is there, is drawn in it). */
+const nextFrame = (): Promise<void> => new Promise((done) => { const off = player.loop.onFrame(() => { off(); done(); }); });
+/**
+ * Settles once the head is shown and has drawn a frame (true), or could not be shown (false: the page speaks without it).
+ * Speech waits for it: no sound is heard before the face can move with it (issue 13, first sound).
+ */
+const faceSettled: Promise<boolean> = showFace(headUrl, 'models/head.glb').then(async (shown) => {
+  if (shown) {
+    await nextFrame();
+    firstSound.faceShown = performance.now();
+  }
+  return shown;
+}, () => false);
 window.addEventListener('resize', () => face?.resize());
 el<HTMLInputElement>('face-file').addEventListener('change', async (e) => {
   const file = (e.target as HTMLInputElement).files?.[0];
@@ -157,6 +170,16 @@ voiceFromText = followTextLanguage({
   onVoiceChosen: (id) => face && preloadVoice(voices, id, () => undefined),
 });
 voiceFromText.update();
+// ?text=…: the linked text is in the box before its language is known (the voice follows it).
+const params = new URLSearchParams(location.search);
+const linkedText = params.get('text');
+if (linkedText !== null) {
+  text.value = linkedText;
+  voiceFromText.update();
+}
+// The voice of the page's language starts loading now, alongside three.js and the head (its worker and data are
+// off the main thread), so that it is ready when the head is (issue 13, first sound).
+preloadVoice(voices, voiceSelect.value, fillVoices);
 /** Festival voices the voice server offered: null until its answer (or its absence) has been handled. */
 let festivalFound: number | null = null;
 void voices.findFestival().then((found) => {
@@ -235,13 +258,22 @@ async function speak(): Promise<void> {
   const abort = (synthesis = new AbortController());
   const voiceId = voiceSelect.value;
   const wasLoaded = voices.espeakLoaded;
-  const loaded = await readyVoice(voices, voiceId, progress);
+  const long = voiceId.startsWith('espeak:') && isLongText(words);
+  const loading = readyVoice(voices, voiceId, progress);
+  // One sentence: its synthesis is asked for at once, behind the voice's loading (issue 13, first sound).
+  const synthesizing = long
+    ? null
+    : voices.synthesize(voiceId, words, { rate: Number(rate.value), pitch: Number(pitch.value), variant: variantSelect.value, signal: abort.signal });
+  const loaded = await loading;
   if (!loaded.ok) {
     showErrors(loaded.errors, loaded.warnings);
     return;
   }
   if (!wasLoaded && voices.espeakLoaded) fillVoices();
-  if (voiceId.startsWith('espeak:') && isLongText(words)) {
+  if (!synthesizing) {
+    // The face first: no sound before it can move with it.
+    await faceSettled;
+    if (abort.signal.aborted) return;
     // More than one sentence: each is synthesised in the worker while the one before plays (no long task).
     last = null;
     lastFap = null;
@@ -258,12 +290,7 @@ async function speak(): Promise<void> {
   }
   streamed = null;
   say('Synthesizing…');
-  const utterance = await voices.synthesize(voiceId, words, {
-    rate: Number(rate.value),
-    pitch: Number(pitch.value),
-    variant: variantSelect.value,
-    signal: abort.signal,
-  });
+  const utterance = await synthesizing;
   if (abort.signal.aborted) return;
   if (!utterance.ok) {
     showErrors(utterance.errors, utterance.warnings);
@@ -277,6 +304,11 @@ async function speak(): Promise<void> {
     showErrors(audio.errors);
     return;
   }
+  if (firstSound.synthesized < 0) firstSound.synthesized = performance.now();
+  // The face first: no sound before it can move with it (its measures also shape the tracks).
+  await faceSettled;
+  if (abort.signal.aborted) return;
+  if (firstSound.played < 0) firstSound.played = performance.now();
   play({ audio: audio.value, timeline: u.timeline, phoneSet: u.phoneSet, name: 'labbra' });
 }
 
@@ -417,13 +449,7 @@ for (const [format, button] of Object.entries(exportButtons) as Array<[ExportFor
   });
 }
 
-// ── ?text=…&speak=1: a link that fills the text box and speaks on load (the browser may first ask for a click) ──
-const params = new URLSearchParams(location.search);
-const linkedText = params.get('text');
-if (linkedText !== null) {
-  text.value = linkedText;
-  voiceFromText.update();
-}
+// ── ?speak=1 (with ?text=… above): a link that speaks on load (the browser may first ask for a click) ──
 if (params.get('speak') === '1') void speak();
 
 // ── a debug hook for the browser tests (read-only views of the state) ─────
@@ -446,6 +472,8 @@ window.__labbra = {
   get faceReady() {
     return face !== null;
   },
+  /** performance.now() when the first synthesis was ready, the head had drawn its first frame, the first speech was played (-1: not yet). */
+  firstSound: () => ({ ...firstSound }),
   mouthRect: () => (face ? mouthRect(face, el<HTMLCanvasElement>('face')) : null),
   /** Draws the face again, so a canvas read in the same task sees it. */
   renderFace: () => face?.render(),

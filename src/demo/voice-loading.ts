@@ -1,4 +1,4 @@
-// The demo's eSpeak NG loading (issue 13, first sound): the chosen language's voice data is fetched when the head is ready, and a progress bar shows only while something is fetched.
+// The demo's eSpeak NG loading (issue 13, first sound): the page language's voice data is fetched on arrival, alongside the head, and a progress bar shows only while something is fetched.
 import type { Result } from '../core/result.js';
 import type { BrowserVoices } from '../tts/browser-voices.js';
 import type { EspeakCatalog } from '../tts/espeak/espeak-catalog.js';
@@ -29,7 +29,7 @@ export async function readyVoice(voices: BrowserVoices, voiceId: string, progres
   return loaded;
 }
 
-/** Starts loading the voice of the menu's choice in the background (the head is shown; the visitor has not clicked yet). Errors wait for Speak. */
+/** Starts loading the voice of the menu's choice in the background (the visitor has not clicked yet). Errors wait for Speak. */
 export function preloadVoice(voices: BrowserVoices, voiceId: string, onLoaded: () => void): void {
   const language = espeakLanguageOf(voiceId);
   if (language === null) return;

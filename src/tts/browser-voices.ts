@@ -126,10 +126,19 @@ export function createBrowserVoices(options: BrowserVoicesOptions = {}): Browser
         return { ok: true, value: { wav: r.value.audio, sampleRate: r.value.sampleRate, timeline: r.value.timeline, phoneSet: r.value.phoneSet ?? info?.phoneSet ?? 'auto' }, warnings: r.warnings };
       }
       if (engine === 'espeak' && name) {
-        const loadedCatalog = await voices.loadEspeak(undefined, name);
+        // The text is sent right behind the load, not after it (issue 13, first sound): the worker synthesises it as soon
+        // as the language's data is in, without a round trip through the page (whose main thread may be busy with the head).
+        const loading = voices.loadEspeak(undefined, name);
+        let engineTts: EspeakTts;
+        try {
+          engineTts = await tts();
+        } catch (error) {
+          return fail(espeakMissing(error));
+        }
+        const synthesizing = engineTts.synthesize(text, { language: name, rate: request.rate, pitch: request.pitch, voice: request.variant || undefined, signal: request.signal });
+        const loadedCatalog = await loading;
         if (!loadedCatalog.ok) return loadedCatalog;
-        const engineTts = await tts();
-        return engineTts.synthesize(text, { language: name, rate: request.rate, pitch: request.pitch, voice: request.variant || undefined, signal: request.signal });
+        return synthesizing;
       }
       return fail({
         code: 'voice.unknown',
