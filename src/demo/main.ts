@@ -1,5 +1,7 @@
 // The demo page (issue 3): type a sentence, hear it, watch the lips; live PRP plots, model switches, real speech, exports.
 /// <reference types="vite/client" />
+// First: eSpeak NG's worker starts loading the page's language before the rest of the page is evaluated (issue 13, first sound).
+import './first-voice.js';
 import headUrl from '../../models/head.glb?url';
 import type { ComputeOptions } from '../core/compute-tracks.js';
 import type { Timeline } from '../core/phoneme.js';

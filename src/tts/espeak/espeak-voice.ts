@@ -5,7 +5,7 @@ import { fail, ok, type Result } from '../../core/result.js';
 import { DEFAULT_LANGUAGE, normaliseLanguageCode, type EspeakCatalog, type EspeakLanguage } from './espeak-catalog.js';
 import type { EspeakUtterance } from './espeak-engine.js';
 import type { EspeakOptions } from './espeak-options.js';
-import type { EspeakReply, EspeakRequest } from './espeak-protocol.js';
+import { workerStartName, type EspeakReply, type EspeakRequest, type EspeakWorkerStart } from './espeak-protocol.js';
 import type { EspeakLoadOptions, EspeakProgress, EspeakProgressListener, EspeakTts } from './espeak-tts.js';
 import type { PhonemizedWord } from '../../core/word-timing.js';
 
@@ -15,8 +15,11 @@ export interface EspeakBrowserOptions {
    * folder as files, same origin or CORS). Default: the packs the bundler emitted with the worker.
    */
   dataUrl?: string;
-  /** Makes the worker; default `new Worker(new URL('./espeak-worker.js', import.meta.url), { type: 'module' })`. */
-  createWorker?: () => Worker;
+  /**
+   * Makes the worker; default `new Worker(new URL('./espeak-worker.js', import.meta.url), { type: 'module', name })`, the
+   * name carrying the first load (`workerStartName(start)`) so that the worker starts without waiting for a message.
+   */
+  createWorker?: (start: EspeakWorkerStart) => Worker;
 }
 
 type Waiting = (reply: Extract<EspeakReply, { id: number }>) => void;
@@ -48,11 +51,13 @@ export function createEspeakBrowser(options: EspeakBrowserOptions = {}): EspeakT
     loads.clear();
   };
 
-  const spawn = (): Worker => {
+  const spawn = (request: EspeakRequest): Worker => {
     if (worker) return worker;
+    const start: EspeakWorkerStart = { language: request.type === 'load' ? (request.language ?? DEFAULT_LANGUAGE) : (request.options.language ?? DEFAULT_LANGUAGE) };
+    if (options.dataUrl !== undefined) start.dataUrl = options.dataUrl;
     const w = options.createWorker
-      ? options.createWorker()
-      : new Worker(new URL('./espeak-worker.js', import.meta.url), { type: 'module' });
+      ? options.createWorker(start)
+      : new Worker(new URL('./espeak-worker.js', import.meta.url), { type: 'module', name: workerStartName(start) });
     w.onmessage = (event: MessageEvent<EspeakReply>) => {
       const reply = event.data;
       if (reply.type === 'progress') {
@@ -77,7 +82,7 @@ export function createEspeakBrowser(options: EspeakBrowserOptions = {}): EspeakT
   const send = (request: EspeakRequest): Promise<Extract<EspeakReply, { id: number }>> =>
     new Promise((resolve) => {
       waiting.set(request.id, resolve);
-      spawn().postMessage(request);
+      spawn(request).postMessage(request);
     });
 
   const load = (onProgress?: EspeakProgressListener, loadOptions: EspeakLoadOptions = {}): Promise<Result<EspeakCatalog>> => {

@@ -11,7 +11,7 @@ import { bundledPackSource, servedFromCache, urlPackSource } from './espeak-data
 import { toUtterance } from './espeak-engine.js';
 import type { EspeakModuleFactory } from './espeak-module.js';
 import type { EspeakProgress } from './espeak-tts.js';
-import type { EspeakReply, EspeakRequest } from './espeak-protocol.js';
+import { readWorkerStart, type EspeakReply, type EspeakRequest } from './espeak-protocol.js';
 
 const scope = self as unknown as DedicatedWorkerGlobalScope;
 /** Synthesis requests received and not answered yet (a waiting text makes the warm-up pointless). */
@@ -111,6 +111,15 @@ async function synthesizeAndAnswer(request: Extract<EspeakRequest, { type: 'synt
     return;
   }
   post({ type: 'synthesized', id: request.id, result: ok(utterance, s.warnings) }, [utterance.pcm.buffer]);
+}
+
+// Started with a name carrying the first load (issue 13, first sound): eSpeak NG and the language's data load now, not
+// when the page's load request arrives (the page's main thread forwards it only when it is free). The request then
+// finds the load under way.
+const start = readWorkerStart(scope.name);
+if (start) {
+  dataUrl = start.dataUrl;
+  void loadEngine(start.language);
 }
 
 scope.onmessage = (event: MessageEvent<EspeakRequest>) => {
