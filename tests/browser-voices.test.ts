@@ -2,7 +2,8 @@
 import { describe, expect, it } from 'vitest';
 import { ok, type Result } from '../src/core/result.js';
 import { createBrowserVoices } from '../src/tts/browser-voices.js';
-import type { EspeakCatalog, EspeakTts } from '../src/tts/espeak/espeak-tts.js';
+import type { EspeakCatalog } from '../src/tts/espeak/espeak-catalog.js';
+import type { EspeakTts } from '../src/tts/espeak/espeak-tts.js';
 import type { EspeakUtterance } from '../src/tts/espeak/espeak-engine.js';
 import type { EspeakOptions } from '../src/tts/espeak/espeak-options.js';
 

@@ -47,3 +47,16 @@ export const FIRST_SOUND_HOOK = `(() => {
     return start.call(this, when, ...rest);
   };
 })()`;
+
+/**
+ * Records when the demo's head was first drawn: `window.__headShown`, the first animation frame after the page's test
+ * hook says the face is ready (the render loop draws the face in every frame), in ms since the navigation started.
+ */
+export const HEAD_SHOWN_HOOK = `(() => {
+  const watch = () => {
+    const l = window.__labbra;
+    if (l && l.faceReady) return requestAnimationFrame(() => { window.__headShown = performance.now(); });
+    requestAnimationFrame(watch);
+  };
+  requestAnimationFrame(watch);
+})()`;

@@ -1,17 +1,20 @@
-// `npm run bench:first-sound [-- --old REV] [-- --runs N]`: cold navigation to first sound on the built demo site, served from localhost,
-// a fresh Chromium profile per run; the site of commit REV (default: the last one with the 24 MB espeak-ng.data) against the work tree's, interleaved in the same run.
+// `npm run bench:first-sound [-- --old REV] [-- --runs N] [-- --settle MS]`: cold navigation to first sound on the built demo site, served
+// from localhost, a fresh Chromium profile per run; the site of commit REV (default: the last one with the 24 MB espeak-ng.data) against the
+// work tree's, interleaved in the same run. --settle MS: the browser (fresh profile, empty cache) runs MS ms on about:blank before the
+// navigation, as a visitor's browser is already running (default 0: the navigation right after the browser's launch, whose GPU process
+// — SwiftShader here — is still starting and takes ~1 s of the first WebGL context).
 //
 // First sound = the moment the page's first AudioBufferSourceNode is scheduled to play (performance.now() at start(when) plus
 // when − currentTime), on the page's clock, whose zero is the navigation's start. Two ways in: `?speak=1` (the page speaks as
 // soon as it can), and a visitor who clicks Speak as soon as the head shows (click → sound). Bytes = what the server sent.
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdtempSync, rmSync, symlinkSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { loadavg, tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { chromium } from 'playwright-core';
 import { build } from 'vite';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../../tests/e2e/harness.js';
-import { FIRST_SOUND_HOOK, serveSite, type Site } from './first-sound-site.js';
+import { FIRST_SOUND_HOOK, HEAD_SHOWN_HOOK, serveSite, type Site } from './first-sound-site.js';
 import { median } from './measure.js';
 
 /** The layout commit of issue 13, just before the per-language voice data: its site fetches the whole espeak-ng.data. */
@@ -22,9 +25,10 @@ const arg = (name: string, fallback: string): string => {
 };
 const oldRev = arg('--old', DEFAULT_OLD);
 const RUNS = Number(arg('--runs', '5'));
+const SETTLE = Number(arg('--settle', '0'));
 const root = resolve(import.meta.dirname, '../..');
 type Name = 'old' | 'new';
-interface Run { firstSoundMs: number; bytes: number; clickToSoundMs: number; headMs: number }
+interface Run { firstSoundMs: number; bytes: number; clickToSoundMs: number; headMs: number; linkHeadMs: number }
 
 /** The demo site of the sources under `tree`, built with their own vite.config.ts. */
 async function buildSite(tree: string, outDir: string): Promise<void> {
@@ -41,7 +45,9 @@ async function visit(site: Site, how: 'link' | 'click'): Promise<{ firstSoundMs:
   });
   try {
     const page = context.pages()[0] ?? (await context.newPage());
+    if (SETTLE > 0) await page.waitForTimeout(SETTLE);
     await page.addInitScript(FIRST_SOUND_HOOK);
+    await page.addInitScript(HEAD_SHOWN_HOOK);
     site.bytes = 0;
     await page.goto(how === 'link' ? `${site.url}?speak=1` : site.url);
     let clickMs = NaN;
@@ -55,6 +61,10 @@ async function visit(site: Site, how: 'link' | 'click'): Promise<{ firstSoundMs:
     // Functions, not strings: the built site's CSP refuses eval, and a string predicate is eval'd in the page.
     await page.waitForFunction(() => (window as unknown as { __firstSound?: number }).__firstSound !== undefined, null, { timeout: 180000, polling: 10 });
     const firstSoundMs = await page.evaluate(() => (window as unknown as { __firstSound: number }).__firstSound);
+    if (how === 'link') {
+      await page.waitForFunction(() => (window as unknown as { __headShown?: number }).__headShown !== undefined, null, { timeout: 120000, polling: 10 });
+      headMs = await page.evaluate(() => (window as unknown as { __headShown: number }).__headShown);
+    }
     return { firstSoundMs, bytes: site.bytes, clickMs, headMs };
   } finally {
     await context.close();
@@ -80,14 +90,19 @@ try {
     for (const name of (k % 2 ? ['new', 'old'] : ['old', 'new']) as Name[]) {
       const link = await visit(sites[name], 'link');
       const click = await visit(sites[name], 'click');
-      runs[name].push({ firstSoundMs: link.firstSoundMs, bytes: link.bytes, clickToSoundMs: click.firstSoundMs - click.clickMs, headMs: click.headMs });
-      console.log(`  run ${k + 1} ${name}: navigation → first sound ${link.firstSoundMs.toFixed(0)} ms (${(link.bytes / 1e6).toFixed(2)} MB sent); head shown ${click.headMs.toFixed(0)} ms, click → sound ${(click.firstSoundMs - click.clickMs).toFixed(0)} ms`);
+      runs[name].push({ firstSoundMs: link.firstSoundMs, bytes: link.bytes, clickToSoundMs: click.firstSoundMs - click.clickMs, headMs: click.headMs, linkHeadMs: link.headMs });
+      console.log(
+        `  run ${k + 1} ${name}: navigation → first sound ${link.firstSoundMs.toFixed(0)} ms (head drawn ${link.headMs.toFixed(0)} ms; ${(link.bytes / 1e6).toFixed(2)} MB sent); ` +
+          `click when the head shows (${click.headMs.toFixed(0)} ms) → sound ${(click.firstSoundMs - click.clickMs).toFixed(0)} ms`,
+      );
     }
   }
   const m = (name: Name, f: (r: Run) => number): number => median(runs[name].map(f));
+  console.log(`bench: first sound, load average ${loadavg().map((l) => l.toFixed(2)).join(' ')} at the end, settle ${SETTLE} ms`);
   for (const name of ['old', 'new'] as const) {
     console.log(
       `bench: first sound (${name}) cold navigation → first sound median ${m(name, (r) => r.firstSoundMs).toFixed(0)} ms [${runs[name].map((r) => r.firstSoundMs.toFixed(0)).join(' ')}], ` +
+        `head drawn median ${m(name, (r) => r.linkHeadMs).toFixed(0)} ms, sound before the head in ${runs[name].filter((r) => r.firstSoundMs < r.linkHeadMs).length} of ${runs[name].length}; ` +
         `${(m(name, (r) => r.bytes) / 1e6).toFixed(2)} MB sent; click on Speak when the head shows → sound median ${m(name, (r) => r.clickToSoundMs).toFixed(0)} ms [${runs[name].map((r) => r.clickToSoundMs.toFixed(0)).join(' ')}]`,
     );
   }
