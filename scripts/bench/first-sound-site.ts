@@ -49,14 +49,24 @@ export const FIRST_SOUND_HOOK = `(() => {
 })()`;
 
 /**
- * Records when the demo's head was first drawn: `window.__headShown`, the first animation frame after the page's test
- * hook says the face is ready (the render loop draws the face in every frame), in ms since the navigation started.
+ * Records when the demo's head was first drawn, in ms since the navigation started: `window.__headShown`, the first animation
+ * frame in which the page's test hook says the face is ready (the render loop draws the face in every frame). A page whose
+ * hook tells the frame itself (`firstSound().faceShown`, stamped in the frame the render loop first drew the head) is read
+ * from that instead (headShown() below).
  */
 export const HEAD_SHOWN_HOOK = `(() => {
   const watch = () => {
     const l = window.__labbra;
-    if (l && l.faceReady) return requestAnimationFrame(() => { window.__headShown = performance.now(); });
+    if (l && l.faceReady) { window.__headShown = performance.now(); return; }
     requestAnimationFrame(watch);
   };
   requestAnimationFrame(watch);
 })()`;
+
+/** In the page: when the head was first drawn (the page's own stamp when it has one), or undefined while it is not. */
+export function headShown(): number | undefined {
+  const w = window as unknown as { __headShown?: number; __labbra?: { firstSound?: () => { faceShown: number } } };
+  const own = w.__labbra?.firstSound?.().faceShown;
+  if (own !== undefined) return own > 0 ? own : undefined;
+  return w.__headShown;
+}

@@ -14,7 +14,7 @@ import { join, resolve } from 'node:path';
 import { chromium } from 'playwright-core';
 import { build } from 'vite';
 import { CHROMIUM_ARGS, CHROMIUM_PATH } from '../../tests/e2e/harness.js';
-import { FIRST_SOUND_HOOK, HEAD_SHOWN_HOOK, serveSite, type Site } from './first-sound-site.js';
+import { FIRST_SOUND_HOOK, HEAD_SHOWN_HOOK, headShown, serveSite, type Site } from './first-sound-site.js';
 import { median } from './measure.js';
 
 /** The layout commit of issue 13, just before the per-language voice data: its site fetches the whole espeak-ng.data. */
@@ -62,8 +62,8 @@ async function visit(site: Site, how: 'link' | 'click'): Promise<{ firstSoundMs:
     await page.waitForFunction(() => (window as unknown as { __firstSound?: number }).__firstSound !== undefined, null, { timeout: 180000, polling: 10 });
     const firstSoundMs = await page.evaluate(() => (window as unknown as { __firstSound: number }).__firstSound);
     if (how === 'link') {
-      await page.waitForFunction(() => (window as unknown as { __headShown?: number }).__headShown !== undefined, null, { timeout: 120000, polling: 10 });
-      headMs = await page.evaluate(() => (window as unknown as { __headShown: number }).__headShown);
+      await page.waitForFunction(headShown, null, { timeout: 120000, polling: 10 });
+      headMs = (await page.evaluate(headShown))!;
     }
     return { firstSoundMs, bytes: site.bytes, clickMs, headMs };
   } finally {
