@@ -1,5 +1,6 @@
-// `npm run bench` part: the avatar's per-frame retargeting solve (issue 12: ≤ 50 µs for 52 shapes), its whole applyFaps, against the fixed name→PRP table's direct map in the same run; and whether a frame allocates (garbage collections over 100 000 frames).
+// `npm run bench` part: the avatar's per-frame retargeting solve (issue 12: ≤ 50 µs for 52 shapes), its whole applyFaps, against the fixed name→PRP table's direct map in the same run; and whether a frame allocates (garbage collections over 200 000 frames).
 import { spawnSync } from 'node:child_process';
+import { PerformanceObserver } from 'node:perf_hooks';
 import { fileURLToPath } from 'node:url';
 import { computeTracks } from '../src/core/compute-tracks.js';
 import { createFapFrame } from '../src/core/fap.js';
@@ -14,10 +15,10 @@ import { loadAvatarFile } from './avatar/evaluate.js';
 import { italianTimeline } from './bench/italian-timeline.js';
 import { runBench } from './bench/measure.js';
 
-// allocation is counted with the collector under control: re-run this file with --expose-gc
-const gc = (globalThis as { gc?: () => void }).gc;
-if (!gc) {
-  const r = spawnSync(process.execPath, ['--expose-gc', '--import', 'tsx', fileURLToPath(import.meta.url)], { stdio: 'inherit' });
+// allocation is detected by the collector: re-run this file with a 1 MB young generation, where 5 bytes a frame over
+// 200 000 frames already make a scavenge (the reference that allocates one small object a frame makes several)
+if (!process.execArgv.includes('--max-semi-space-size=1')) {
+  const r = spawnSync(process.execPath, ['--max-semi-space-size=1', '--import', 'tsx', fileURLToPath(import.meta.url)], { stdio: 'inherit' });
   process.exit(r.status ?? 1);
 }
 
@@ -28,7 +29,7 @@ const frames = t.frameCount;
 const prpRows = PRP_NAMES.map((n) => t.prp[n]);
 const targets = Array.from({ length: frames }, (_, i) => {
   const out = new Float64Array(ROW_COUNT);
-  prpLipTargets(prpRows[0][i], prpRows[1][i], prpRows[2][i], prpRows[3][i], prpRows[4][i], prpRows[5][i], 0, true, { mid: 0, left: 0, right: 0 }, out);
+  prpLipTargets(prpRows.map((row) => row[i]), true, { mid: 0, left: 0, right: 0 }, out);
   return out;
 });
 
@@ -63,6 +64,8 @@ const directMap = (tg: Float64Array) => {
 
 const arkit = await loadAvatarFile(AVATAR_FILES.arkit);
 const vrm = await loadAvatarFile(AVATAR_FILES.vrm);
+const oculus = await loadAvatarFile(AVATAR_FILES.oculus);
+const vrmFlush = (vrm as unknown as { flush: () => void }).flush;
 const arkitSolver = (arkit as unknown as { solver: typeof solver52 }).solver;
 const frame = createFapFrame();
 const prp = new Float32Array(PRP_NAMES.length);
@@ -88,22 +91,30 @@ const results = runBench(
 );
 for (const [name, r] of results) console.log(`bench: ${name.replace(/ \(\d+ frames\)$/, '')}: median ${perFrame(r.median)}`);
 
-// allocation per frame: heap growth over 20 000 frames, measured after 100 000 frames to warm up (before the optimising compiler
-// has a function the interpreter boxes its numbers: that garbage is the JIT's, not the frame's) and a full collection
-const settle = () => new Promise((resolve) => setTimeout(resolve, 20));
+// allocation per frame: garbage collections over 200 000 frames (after 100 000 to warm up: before the optimising compiler
+// has a function the interpreter boxes its numbers, and that garbage is the JIT's, not the frame's). Every collection is
+// counted (PerformanceObserver 'gc'): none means the frames allocated nothing a collector had to take back.
+const settle = () => new Promise((resolve) => setTimeout(resolve, 50));
 const sink: Array<{ i: number }> = [];
+let collections = 0;
+const observer = new PerformanceObserver((list) => { collections += list.getEntries().length; });
+observer.observe({ entryTypes: ['gc'] });
+const FRAMES = 200000;
 for (const [name, run] of [
   ['empty loop (reference)', (i: number) => void (direct[1] = i)],
   ['allocating one small object per frame (reference)', (i: number) => { sink[i & 63] = { i }; }],
   ['solve, 52 shapes', (i: number) => void solver52.solve(targets[i % frames])],
   ['applyFaps, ARKit', (i: number) => { for (let c = 0; c < 6; c++) prp[c] = prpRows[c][i % frames]; arkit.applyFaps(frame, prp); }],
+  ['applyFaps, Oculus', (i: number) => { for (let c = 0; c < 6; c++) prp[c] = prpRows[c][i % frames]; oculus.applyFaps(frame, prp); }],
   ['applyFaps, VRM (three-vrm included)', (i: number) => { for (let c = 0; c < 6; c++) prp[c] = prpRows[c][i % frames]; vrm.applyFaps(frame, prp); }],
+  // what of that is three-vrm's: its expression update (VRMExpressionManager.update, which any three-vrm app runs each frame)
+  ["three-vrm's expression update alone (VRM)", () => vrmFlush()],
 ] as const) {
   for (let i = 0; i < 100000; i++) run(i);
   await settle();
-  gc!();
-  const before = process.memoryUsage().heapUsed;
-  for (let i = 0; i < 20000; i++) run(i);
-  const after = process.memoryUsage().heapUsed;
-  console.log(`bench: ${name}: ${((after - before) / 20000).toFixed(1)} bytes of heap per frame`);
+  collections = 0;
+  for (let i = 0; i < FRAMES; i++) run(i);
+  await settle(); // the observer reports after the loop
+  console.log(`bench: ${name}: ${collections} garbage collections in ${FRAMES} frames (1 MB young generation)`);
 }
+observer.disconnect();

@@ -160,10 +160,10 @@ export class Avatar {
     } else if (source) prp = source;
     const t = this.targets;
     this.closureAsked = prp
-      ? prpLipTargets(prp[0], prp[1], prp[2], prp[3], prp[4], prp[5], prp.length > 7 ? prp[7] : 0, this.correlation, this.restGap, t)
+      ? prpLipTargets(prp, this.correlation, this.restGap, t)
       : fapLipTargets(frame, this.restGap, t);
     const w = this.solver.solve(t, this.closureAsked ? 1 : 0);
-    for (let k = 0; k < this.controls.length; k++) this.controls[k].set(w[k]);
+    for (let k = 0; k < this.controls.length; k++) this.controls[k].setFrom(w, k);
     this.eyes.apply(frame);
     this.flush();
   }

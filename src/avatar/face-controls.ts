@@ -18,6 +18,11 @@ export interface FaceControl {
   readonly binds: readonly MorphBind[];
   /** Sets the weight (0 … 1); for a VRM expression, `flush` then applies it. */
   set(weight: number): void;
+  /**
+   * Sets the weight to `values[index]`: the per-frame form. A number passed to a call the compiler does not inline is boxed
+   * (an allocation each frame); an array and an index are not (scripts/bench-avatar.ts counts the collections).
+   */
+  setFrom(values: ArrayLike<number>, index: number): void;
 }
 
 /** A morph target that follows no convention (reported, not driven). */
@@ -41,6 +46,10 @@ export function morphControl(name: string, standard: StandardName | undefined, b
     standard,
     binds,
     set(weight: number) {
+      for (let i = 0; i < binds.length; i++) influences[i][binds[i].index] = weight * binds[i].weight;
+    },
+    setFrom(values: ArrayLike<number>, index: number) {
+      const weight = values[index];
       for (let i = 0; i < binds.length; i++) influences[i][binds[i].index] = weight * binds[i].weight;
     },
   };

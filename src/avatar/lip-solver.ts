@@ -43,6 +43,13 @@ export interface LipSolver {
  * `a` is m × n, row-major: a[r * n + k] = what control k at weight 1 does to row r. `rowWeight` has m entries ≥ 0,
  * or is a list of such sets (e.g. one for open lips, one for closures), chosen per frame by `solve`'s `set`.
  */
+/**
+ * A held weight is freed when its pull into the box (its gradient) is at least this share of the strongest pull: freeing
+ * the few strongest together, not only the strongest, takes fewer iterations (the solve of 52 shapes: 0.6–0.7 × the time of
+ * one at a time, scripts/bench-avatar.ts); the optimum is the same (a convex problem has one), any one freed that should
+ * stay held is stopped at its bound by the next step.
+ */
+const RELEASE_SHARE = 0.7;
 export function createLipSolver(a: Float64Array, m: number, n: number, rowWeight: Float64Array | readonly Float64Array[], options: LipSolverOptions = {}): LipSolver {
   const lambda = options.smoothing ?? 0.4;
   const mu = options.damping ?? 0.5;
@@ -99,6 +106,7 @@ export function createLipSolver(a: Float64Array, m: number, n: number, rowWeight
   };
   const v = new Float64Array(n); // scratch of removeAt
   const active = new Int32Array(n); // scratch of the KKT check: the weights not 0
+  const pull = new Float64Array(n); // scratch of the KKT check: each held weight's pull into the box
   /**
    * Drops free[p] from the free list and its row and column from the factor: the rows below move up and
    * their block takes a rank-one update with the dropped column (Givens-like, O(|F|²); Golub & Van Loan §6.5.4).
@@ -124,24 +132,32 @@ export function createLipSolver(a: Float64Array, m: number, n: number, rowWeight
     for (let i = p; i < count - 1; i++) free[i] = free[i + 1];
     count--;
   };
+  const ones = new Int32Array(n); // scratch of solveFree: the weights held at 1
   /** The exact minimiser over the free weights with the others held, into x (by the factor). */
   const solveFree = (): void => {
-    // right-hand side: g_F − H_FB w_B
+    const hh = h, ll = l; // local names for the closure's typed arrays: the loops then load them once (bench-avatar.ts)
+    let held = 0;
+    for (let j = 0; j < n; j++) if (state[j] > 0) ones[held++] = j;
+    // right-hand side: g_F − H_FB w_B (those held at 0 add nothing)
     for (let i = 0; i < count; i++) {
       const o = free[i] * n;
       let s = g[free[i]];
-      for (let j = 0; j < n; j++) if (state[j] > 0) s -= h[o + j]; // held at 1 (those held at 0 add nothing)
+      for (let q = 0; q < held; q++) s -= hh[o + ones[q]];
       x[i] = s;
     }
+    // L y = b, row by row
     for (let i = 0; i < count; i++) {
+      const o = i * n;
       let s = x[i];
-      for (let p = 0; p < i; p++) s -= l[i * n + p] * x[p];
-      x[i] = s / l[i * n + i];
+      for (let p = 0; p < i; p++) s -= ll[o + p] * x[p];
+      x[i] = s / ll[o + i];
     }
+    // Lᵀ x = y, column by column: each x_i found subtracts its row of L from the ones above it (row access, not a stride)
     for (let i = count - 1; i >= 0; i--) {
-      let s = x[i];
-      for (let p = i + 1; p < count; p++) s -= l[p * n + i] * x[p];
-      x[i] = s / l[i * n + i];
+      const o = i * n;
+      const xi = x[i] / ll[o + i];
+      x[i] = xi;
+      for (let p = 0; p < i; p++) x[p] -= ll[o + p] * xi;
     }
   };
 
@@ -188,23 +204,27 @@ export function createLipSolver(a: Float64Array, m: number, n: number, rowWeight
             continue;
           }
         }
-        // optimal on this free set: free the held weight whose gradient most points into the box, if any
+        // optimal on this free set: free the held weights whose gradient points into the box most, if any
         // ((H w)_k over the weights that are not 0: the free ones and those held at 1)
+        const hh = h; // local name: the loop loads it once (bench-avatar.ts)
         let nonzero = 0;
         for (let j = 0; j < n; j++) if (w[j] !== 0) active[nonzero++] = j;
-        let worst = kktTolerance, release = -1;
+        let strongest = 0; // (not kktTolerance: a number read from the closure would keep this one boxed, one allocation a frame)
         for (let k = 0; k < n; k++) {
           if (state[k] === 0) continue;
           let q = -g[k];
           const o = k * n;
-          for (let i = 0; i < nonzero; i++) q += h[o + active[i]] * w[active[i]];
-          const v = state[k] < 0 ? -q : q; // at 0 a negative gradient, at 1 a positive one, wants in
-          if (v > worst) { worst = v; release = k; }
+          for (let i = 0; i < nonzero; i++) q += hh[o + active[i]] * w[active[i]];
+          pull[k] = state[k] < 0 ? -q : q; // at 0 a negative gradient, at 1 a positive one, wants in
+          if (pull[k] > strongest) strongest = pull[k];
         }
-        if (release < 0) break;
-        state[release] = 0;
-        free[count++] = release;
-        if (factored) appendRow(count - 1); // one more row: O(|F|²), not a new factorisation
+        if (strongest <= kktTolerance) break; // every held weight wants to stay: optimal (KKT)
+        const before = count;
+        for (let k = 0; k < n; k++) if (state[k] !== 0 && pull[k] > kktTolerance && pull[k] >= RELEASE_SHARE * strongest) free[count++] = k;
+        for (let i = before; i < count; i++) {
+          state[free[i]] = 0;
+          if (factored) appendRow(i); // one more row each: O(|F|²), not a new factorisation
+        }
       }
       return w;
     },

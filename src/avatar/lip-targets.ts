@@ -49,17 +49,20 @@ export function defaultRowWeights(): Float64Array {
 }
 
 /** Scratch contour (no allocation per frame). */
-const contour: LipContour = { innerULH: 0, innerLLH: 0, outerULH: 0, outerLLH: 0, UP: 0, LP: 0 };
+const contour: LipContour = { innerULH: 0.5, innerLLH: 0.5, outerULH: 0.5, outerLLH: 0.5, UP: 0.5, LP: 0.5 };
 
 /**
- * Lip-point targets from one frame of PRPs (mm from rest on the data's face; the data's PRPs are the OUTER
- * lip contour). The inner contour is derived by the core's own reading (deriveInnerContour: eversion,
+ * Lip-point targets from one frame of PRPs (`prp`: ULH, LLH, JAW, LW, UP, LP in mm from rest on the data's face, PRP_NAMES
+ * order, then at index 7 the labiodental contact 0…1 as createPrpFrame has it, missing = 0; an array, not six numbers,
+ * so that a call the compiler does not inline boxes nothing; the data's PRPs are the OUTER lip contour). The inner contour is derived by the core's own reading (deriveInnerContour: eversion,
  * thinning, the /f v/ contact `labiodental` 0…1) and paper §5's correlation rule. `restGap` is the
  * avatar's own inner-lip gap at rest in the same mm (0 for lips that touch at rest): the targets ask for
  * the gap the data has (never below 0: lips that would pass each other meet), not for the avatar's rest
  * gap plus the data's opening. Returns true when the frame asks for a closure (the inner lips meet).
  */
-export function prpLipTargets(ULH: number, LLH: number, JAW: number, LW: number, UP: number, LP: number, labiodental: number, correlation: boolean, restGap: RestGaps, out: Float64Array, dataMW0 = DEFAULT_FACE_MEASURES.MW0): boolean {
+export function prpLipTargets(prp: ArrayLike<number>, correlation: boolean, restGap: RestGaps, out: Float64Array, dataMW0 = DEFAULT_FACE_MEASURES.MW0): boolean {
+  const ULH = prp[0], LLH = prp[1], JAW = prp[2], LW = prp[3], UP = prp[4], LP = prp[5];
+  const labiodental = prp.length > 7 ? prp[7] : 0;
   contour.outerULH = ULH;
   contour.outerLLH = LLH;
   contour.UP = UP;
@@ -71,7 +74,17 @@ export function prpLipTargets(ULH: number, LLH: number, JAW: number, LW: number,
   // halfway to the corners the inner aperture shows this share of the midline opening (the core's ellipse, rounding included)
   const opening = contour.innerULH + contour.innerLLH;
   const share = midpointShare(dataMW0, LW, innerHalfWidth(dataMW0, LW, opening, roundingDegree(LW, contour.UP, contour.LP, DEFAULT_LIP_READING)));
-  writeTargets(contour.innerULH, contour.innerLLH, contour.outerULH, contour.outerLLH, contour.UP, contour.LP, JAW, LW / 2, LW / 2, corner, corner, share * opening, share * opening, restGap, out);
+  goal.iU = contour.innerULH;
+  goal.iL = contour.innerLLH;
+  goal.oU = contour.outerULH;
+  goal.oL = contour.outerLLH;
+  goal.UP = contour.UP;
+  goal.LP = contour.LP;
+  goal.JAW = JAW;
+  goal.left = goal.right = LW / 2;
+  goal.leftY = goal.rightY = corner;
+  goal.gapLeft = goal.gapRight = share * opening;
+  writeTargets(goal, restGap, out);
   return closure;
 }
 
@@ -82,9 +95,23 @@ export interface RestGaps {
   right: number;
 }
 
+/**
+ * One frame's lip goal (data-face mm): inner and outer heights, protrusions, jaw, the corners' spread and raise, the
+ * inner gap halfway to each corner. Passed as one scratch object, not 13 numbers: a call that is not inlined would box
+ * each number it is given (an allocation a frame; scripts/bench-avatar.ts counts the collections).
+ */
+interface LipGoal {
+  iU: number; iL: number; oU: number; oL: number; UP: number; LP: number; JAW: number;
+  left: number; right: number; leftY: number; rightY: number; gapLeft: number; gapRight: number;
+}
+/** Scratch goal (no allocation per frame); doubles from the start, so its fields hold doubles in place. */
+const goal: LipGoal = { iU: 0.5, iL: 0.5, oU: 0.5, oL: 0.5, UP: 0.5, LP: 0.5, JAW: 0.5, left: 0.5, right: 0.5, leftY: 0.5, rightY: 0.5, gapLeft: 0.5, gapRight: 0.5 };
+
 /** Inner lips that would pass each other meet half way (with or without the correlation rule). */
-function writeTargets(iU: number, iL: number, oU: number, oL: number, UP: number, LP: number, JAW: number, left: number, right: number, leftY: number, rightY: number, gapLeft: number, gapRight: number, rest: RestGaps, out: Float64Array): void {
+function writeTargets(goal: LipGoal, rest: RestGaps, out: Float64Array): void {
   const restGap = rest.mid;
+  let iU = goal.iU, iL = goal.iL;
+  const { oU, oL, UP, LP, JAW, left, right, leftY, rightY, gapLeft, gapRight } = goal;
   if (iU + iL < 0) {
     const meet = (iU - iL) / 2;
     iU = meet;
@@ -132,6 +159,19 @@ export function fapLipTargets(frame: FapFrame, restGap: RestGaps, out: Float64Ar
   // halfway to the corners: the upper lip's lm/rm point up by −FAP 8/9, the lower one's by FAP 10/11
   const gapLeft = (-frame[8] - frame[10]) * mns;
   const gapRight = (-frame[9] - frame[11]) * mns;
-  writeTargets(iU, iL, oU, oL, frame[17] * mns, frame[16] * mns, JAW, left, right, leftY, rightY, gapLeft, gapRight, restGap, out);
+  goal.iU = iU;
+  goal.iL = iL;
+  goal.oU = oU;
+  goal.oL = oL;
+  goal.UP = frame[17] * mns;
+  goal.LP = frame[16] * mns;
+  goal.JAW = JAW;
+  goal.left = left;
+  goal.right = right;
+  goal.leftY = leftY;
+  goal.rightY = rightY;
+  goal.gapLeft = gapLeft;
+  goal.gapRight = gapRight;
+  writeTargets(goal, restGap, out);
   return iU + iL <= 0.01;
 }

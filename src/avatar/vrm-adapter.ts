@@ -42,6 +42,9 @@ function expressionControl(manager: VRMExpressionManager, name: string, standard
     set(weight: number) {
       manager.setValue(name, weight);
     },
+    setFrom(values: ArrayLike<number>, index: number) {
+      manager.setValue(name, values[index]);
+    },
   };
 }
 
@@ -65,12 +68,12 @@ export function vrmFlush(vrm: VrmLike): () => void {
 }
 
 /** Gaze through VRM look-at (three-vrm: yaw positive toward the model's left, pitch positive down, as FAPs 23–26), degrees. */
-export function vrmLookAt(vrm: VrmLike): ((yaw: number, pitch: number) => void) | undefined {
+export function vrmLookAt(vrm: VrmLike): ((gaze: { readonly yaw: number; readonly pitch: number }) => void) | undefined {
   const look = vrm.lookAt;
   if (!look) return undefined;
-  return (yaw, pitch) => {
-    look.yaw = yaw;
-    look.pitch = pitch;
+  return (gaze) => {
+    look.yaw = gaze.yaw;
+    look.pitch = gaze.pitch;
     look.update(0);
   };
 }

@@ -192,7 +192,7 @@ describe('the solve', () => {
     for (const prp of [[3.6, 6.4, 13, 1, -0.1, -0.1], [-0.8, -1.5, 5.3, -0.7, 0.9, 0.6], [3, 5.3, 9.7, -3.4, 1.6, 1.1], [0.3, 0.5, 6.5, 0.4, -0.1, -1.8]]) {
       prpToFap(prp[0], prp[1], prp[2], prp[3], prp[4], prp[5], DEFAULT_FAPU, true, frame);
       const rest = { mid: 0, left: 0, right: 0 };
-      const closeA = prpLipTargets(prp[0], prp[1], prp[2], prp[3], prp[4], prp[5], 0, true, rest, a);
+      const closeA = prpLipTargets([prp[0], prp[1], prp[2], prp[3], prp[4], prp[5]], true, rest, a);
       const closeB = fapLipTargets(frame, rest, b);
       expect(closeB).toBe(closeA);
       for (let r = 0; r < ROW_COUNT; r++) expect(b[r], `row ${r} of ${prp}`).toBeCloseTo(a[r], 3);

@@ -121,4 +121,18 @@ describe('lip solver', () => {
     solver.reset();
     expect([...solver.weights]).toEqual([0, 0]);
   });
+
+  it('frees several held weights in one iteration: from rest, fewer iterations than one at a time takes', () => {
+    const rnd = random(21);
+    const m = 21, n = 52;
+    // targets made by weights inside the box: from rest, most of the 52 weights must leave 0
+    const a = matrix(m, n, rnd);
+    const t = mul(a, m, n, Float64Array.from({ length: n }, () => 0.2 + 0.6 * rnd()));
+    const solver = createLipSolver(a, m, n, new Float64Array(m).fill(1), { smoothing: 0, damping: 0.5 });
+    solver.solve(t);
+    const freed = solver.weights.filter((x) => x > 0).length;
+    expect(freed).toBeGreaterThan(30);
+    // freeing one weight per iteration takes 68 iterations here (35 freed, others freed and held again); several at once, 40
+    expect(solver.sweeps).toBeLessThan(1.25 * freed);
+  });
 });

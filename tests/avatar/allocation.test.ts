@@ -1,0 +1,17 @@
+// "Allocation-free per frame" (issue 12): a frame of the solver and of applyFaps on the ARKit and Oculus test avatars makes
+// no garbage; a child Node with a 1 MB young generation counts the collections of 200 000 frames (the reference that
+// allocates one small object a frame makes several). Optimisation is synchronous there (--no-concurrent-recompilation):
+// the count depends on what the code allocates, not on how busy the machine is.
+import { execFileSync } from 'node:child_process';
+import { describe, expect, it } from 'vitest';
+
+describe('per-frame allocation', () => {
+  it('the solver and applyFaps allocate nothing a collector has to take back', () => {
+    const out = execFileSync(process.execPath, ['--max-semi-space-size=1', '--no-concurrent-recompilation', '--import', 'tsx', 'tests/avatar/fixtures/allocation-probe.ts'], { encoding: 'utf8' });
+    const counts = JSON.parse(out.trim().split('\n').pop()!) as Record<string, number>;
+    expect(counts['one object a frame (reference)'], 'the probe sees an allocation of 32 bytes a frame').toBeGreaterThan(2);
+    expect(counts['solver, 52 shapes']).toBe(0);
+    expect(counts['ARKit applyFaps']).toBe(0);
+    expect(counts['Oculus applyFaps']).toBe(0);
+  }, 300000);
+});
