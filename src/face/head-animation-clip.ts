@@ -51,3 +51,36 @@ export function tracksToHeadAnimationClip(tracks: Tracks, bindings: FapMorphBind
   if (frames > 0) for (const [key, values] of weights) keyframeTracks.push(new NumberKeyframeTrack(key, times, values));
   return new AnimationClip(name, Math.max(tracks.duration, frames > 0 ? (frames - 1) / tracks.fps : 0), keyframeTracks);
 }
+
+/**
+ * An AnimationClip of whatever a head writes frame by frame: `writeFrame(i)` sets the meshes' morphTargetInfluences
+ * for frame i (e.g. MpegHead's whole pipeline: lip contact, morph map, lip seals); then the `targets` (mesh, morph
+ * index) are read into one NumberKeyframeTrack each, keyed at i / fps. Built once per utterance (it allocates the
+ * tracks), not per rendered frame. The influences are restored afterwards.
+ */
+export function recordInfluencesClip(
+  tracks: Pick<Tracks, 'fps' | 'duration' | 'frameCount'>,
+  targets: ReadonlyArray<{ mesh: Mesh; index: number }>,
+  writeFrame: (i: number) => void,
+  name = 'speech',
+): AnimationClip {
+  const frames = tracks.frameCount;
+  const times = new Float32Array(frames);
+  for (let i = 0; i < frames; i++) times[i] = i / tracks.fps;
+  const saved = targets.map((t) => t.mesh.morphTargetInfluences![t.index]);
+  const values = targets.map(() => new Float32Array(frames));
+  for (let i = 0; i < frames; i++) {
+    writeFrame(i);
+    for (let k = 0; k < targets.length; k++) values[k][i] = targets[k].mesh.morphTargetInfluences![targets[k].index];
+  }
+  targets.forEach((t, k) => { t.mesh.morphTargetInfluences![t.index] = saved[k]; });
+  const keyframeTracks: NumberKeyframeTrack[] = [];
+  if (frames > 0) {
+    targets.forEach((t, k) => {
+      const dict = t.mesh.morphTargetDictionary ?? {};
+      const target = Object.keys(dict).find((key) => dict[key] === t.index) ?? String(t.index);
+      keyframeTracks.push(new NumberKeyframeTrack(`${nodeName(t.mesh)}.morphTargetInfluences[${target}]`, times, values[k]));
+    });
+  }
+  return new AnimationClip(name, Math.max(tracks.duration, frames > 0 ? (frames - 1) / tracks.fps : 0), keyframeTracks);
+}

@@ -1,10 +1,12 @@
 // The MPEG-4 head (paper §3: "Our 3D facial model is compliant with MPEG-4 standard"): loads head.glb, measures its FAPU from its FDPs, applies FAP frames.
 import {
   BackSide, DoubleSide, FrontSide, Group,
-  type Material, type Mesh, type Object3D,
+  type AnimationClip, type Material, type Mesh, type Object3D,
 } from 'three';
 import { GLTFLoader, type GLTF } from 'three/examples/jsm/loaders/GLTFLoader.js';
-import { createFapFrame, type FapFrame } from '../core/fap.js';
+import { createFapFrame, FAP_COUNT, type FapFrame } from '../core/fap.js';
+import type { Tracks } from '../core/tracks.js';
+import { recordInfluencesClip } from './head-animation-clip.js';
 import type { FaceMeasures, Fapu } from '../core/fapu.js';
 import { fail, ok, type Result } from '../core/result.js';
 import { parseHeadMeta, type HeadMeta } from './fdp.js';
@@ -226,6 +228,40 @@ export class MpegHead {
     if (b) return morphDelta(b, i);
     const a = mesh.geometry.morphAttributes.position?.[i];
     return a ? Float32Array.from(a.array) : undefined;
+  }
+
+  /**
+   * The tracks as an AnimationClip of this head's morph-target influences (play it with an AnimationMixer on
+   * `head.object`): every frame goes through `applyFaps`'s own steps (lip contact, the morph map with the jaw's
+   * carry, the lip seals), so the mixer shows what `applyFaps` would, rounded lips sealed included. One track per
+   * morph target the head drives; eyeball rotations (FAPs 23–26) are not in it. Allocates the clip (once per
+   * utterance); the head's current influences are kept.
+   */
+  animationClip(tracks: Tracks, name = 'speech'): AnimationClip {
+    const driven = new Set<string>();
+    const targets: Array<{ mesh: Mesh; index: number }> = [];
+    const add = (mesh: Mesh, index: number) => {
+      const key = `${mesh.uuid}:${index}`;
+      if (!driven.has(key)) { driven.add(key); targets.push({ mesh, index }); }
+    };
+    for (let k = 0; k < this.map.fap.length; k++) add(this.map.meshes[this.map.mesh[k]], this.map.index[k]);
+    for (const s of this.lipSeals) {
+      const mesh = this.map.meshes.find((m) => m.morphTargetInfluences === s.influences);
+      if (mesh) add(mesh, s.index);
+    }
+    const columns: Array<[number, Float32Array]> = [];
+    for (const [n, v] of Object.entries(tracks.fap)) {
+      const f = Number(n);
+      if (Number.isInteger(f) && f >= 0 && f < FAP_COUNT) columns.push([f, v]);
+    }
+    const w = this.work;
+    return recordInfluencesClip(tracks, targets, (i) => {
+      w.fill(0);
+      for (const [f, v] of columns) w[f] = i < v.length ? v[i] : 0;
+      resolveLipContact(this.lipPairs, w);
+      applyMorphMap(this.map, w);
+      applyLipSeals(this.lipSeals, w, this.fapu);
+    }, name);
   }
 
   /** Back to the neutral face. */
