@@ -56,13 +56,17 @@ def normalise(L):
     return (L - L[UPPER].mean(0)) / iod
 
 
-def align(L, ref):
-    """Orthogonal Procrustes (Kabsch, no reflection) of the normalised face onto the normalised reference, on the upper face."""
+def rotation(L, ref):
+    """Orthogonal Procrustes (Kabsch, no reflection): the 3-D rotation taking the normalised face's upper face onto the normalised reference's."""
     A, B = L[UPPER], ref[UPPER]
     U, _, Vt = np.linalg.svd(A.T @ B)
     d = np.sign(np.linalg.det(U @ Vt))
-    R = U @ np.diag([1, 1, d]) @ Vt
-    return L @ R
+    return U @ np.diag([1, 1, d]) @ Vt
+
+
+def align(L, ref):
+    """The normalised face rigidly rotated (3-D, rotation included: it removes the head's yaw) onto the normalised reference, on the upper face."""
+    return L @ rotation(L, ref)
 
 
 def single(args):
@@ -220,6 +224,43 @@ def stills(d):
             res["yaw_shift"][str(y)] = {"common": round(float(np.linalg.norm(common)), 3),
                                         "class_specific": round(float(np.mean([np.linalg.norm(s - common) for s in shifts])), 3),
                                         "uniform_xyz": [round(float(v), 3) for v in common.reshape(-1, 3).mean(0)]}
+    # how well the 3-D alignment takes out the turn: the yaw it finds for each rest render, the upper face's residual,
+    # and where it leaves rest's lips (their mean offset from the 0-degree rest's lips: the tracker's own yaw bias)
+    ref0 = ref[LIPS]
+    res["alignment"] = {}
+    for r in found:
+        if r["cls"] != "rest":
+            continue
+        n = normalise(pts[r["file"]])
+        R = rotation(n, ref)
+        res["alignment"][str(r["yaw"])] = {
+            "yaw_found_deg": round(float(np.degrees(np.arctan2(R[0, 2], R[0, 0]))), 1),
+            "upper_face_residual": round(float(np.linalg.norm((n @ R)[UPPER] - ref[UPPER], axis=1).mean()), 3),
+            "rest_lips_offset_xyz": [round(float(v), 3) for v in ((n @ R)[LIPS] - ref0).mean(0)],
+        }
+    # absolute inner opening (13-14) and width (61-291), inter-ocular units, per class and yaw: the tracker's floor is
+    # what it reads on the closed rest face
+    res["absolute_iod"] = {str(y): {c: {"opening": round(float(np.mean([opening[r["file"]] for r in found if r["cls"] == c and r["yaw"] == y])), 4),
+                                        "width": round(float(np.mean([width[r["file"]] for r in found if r["cls"] == c and r["yaw"] == y])), 4)}
+                                    for c in ["rest"] + CLASSES} for y in yaws}
+    # diagnostic classifiers (NOT the issue's measure, which is the one above): the same nearest centroid, trained at 0
+    # degrees, on (a) the lips with their own centroid taken out after the upper-face alignment (the lips' shape, without
+    # where the tracker puts the mouth), (b) the lips' displacement from the rest face at the same yaw (what a FAP is)
+    rest_at = {r["yaw"]: aligned[r["file"]][LIPS] for r in found if r["cls"] == "rest"}
+    variants = {"lip_centred": lambda r: (aligned[r["file"]][LIPS] - aligned[r["file"]][LIPS].mean(0)).ravel()}
+    if all(y in rest_at for y in yaws):
+        variants["from_rest_same_yaw"] = lambda r: (aligned[r["file"]][LIPS] - rest_at[r["yaw"]]).ravel()
+    res["diagnostic_classifiers"] = {}
+    for name, fn in variants.items():
+        fv = {r["file"]: fn(r) for r in classed}
+        tr0 = [(r["cls"], fv[r["file"]]) for r in classed if r["yaw"] == 0]
+        a, b, w = nearest_centroid(tr0, [(r["cls"], fv[r["file"]]) for r in classed if r["yaw"] != 0])
+        la = lb = 0
+        for k in ctxs:
+            x, y_, _ = nearest_centroid([(r["cls"], fv[r["file"]]) for r in classed if r["yaw"] == 0 and r["context"] != k], [(r["cls"], fv[r["file"]]) for r in classed if r["context"] == k])
+            la += x
+            lb += y_
+        res["diagnostic_classifiers"][name] = {"other_yaws": [a, b], "leave_one_context_out": [la, lb], "wrong": sorted(w)}
     json.dump(res, open(os.path.join(d, "facemesh.json"), "w"), indent=1)
     contact_sheet(d, renders, pts, os.path.join(d, "contact-sheet.png"))
     for y in yaws:
@@ -246,6 +287,14 @@ def stills(d):
         print("diagnostic: closest class centroids at 0° (inter-ocular units): " + ", ".join(f"{a}-{b} {v:.3f}" for v, a, b in pairs[:3]))
         for y, v in res["yaw_shift"].items():
             print(f"diagnostic: at {y}° every class's centroid moves by {v['common']:.3f} in common (rest's included; uniform x, y, z {v['uniform_xyz']}), {v['class_specific']:.3f} on its own")
+    for y, v in res["alignment"].items():
+        print(f"alignment: rest at {y}°: 3-D Procrustes finds a yaw of {v['yaw_found_deg']}°, upper-face residual {v['upper_face_residual']}, rest's lips left at x, y, z {v['rest_lips_offset_xyz']} from 0°'s")
+    for y, v in res["absolute_iod"].items():
+        print(f"absolute (inter-ocular units) at {y}°: opening " + ", ".join(f"{c} {v[c]['opening']:.3f}" for c in ["rest"] + CLASSES) + "; width " + ", ".join(f"{c} {v[c]['width']:.3f}" for c in ["rest"] + CLASSES))
+    for name, v in res["diagnostic_classifiers"].items():
+        from collections import Counter
+        print(f"diagnostic classifier ({name}, not the issue's measure): other yaws {v['other_yaws'][0]}/{v['other_yaws'][1]}, leaving one context out {v['leave_one_context_out'][0]}/{v['leave_one_context_out'][1]}; wrong: "
+              + ", ".join(f"{k} {n}" for k, n in Counter(v["wrong"]).most_common()))
     print(f"contact sheet: {os.path.join(d, 'contact-sheet.png')}; figures: {os.path.join(d, 'facemesh.json')}")
 
 
