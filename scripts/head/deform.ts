@@ -270,8 +270,11 @@ function dist(a: V3, b: V3): number {
  * The lateral lip seal (issue 11.4, rounding): the core's inner lip corners (FAPs 6/7) are the aperture's lateral
  * edges, drawn in further than the outer corners (53/54) when the lips round (/o1/: 6 mm beyond them, /u1/: 18 mm),
  * so between the middle points (2.6–2.9) and the corners the lips meet. The head's opening profile falls to zero
- * only at the corners (openingProfile), so each side has two morph targets, upper and lower lip, that take back the
- * midpoint FAP's (8/9 upper, 10/11 lower) vertical opening from the middle points outward: the FAP's own displacement
+ * only at the corners (openingProfile), so each side has morph targets, upper and lower lip, that take back the
+ * midpoint FAP's (8/9 upper, 10/11 lower) vertical opening from the middle points outward — and, since 17 Dec evening,
+ * the outer contour's midpoint FAP's (55/56, 57/58) too, so the vermilion border there comes back to the neutral face's
+ * and the sealed lateral lips have their resting thickness (with the inner seals alone the lateral lips stayed open
+ * round a closed slit: thick lips reaching the corners, the rounded mouth as wide as /a/'s): the FAP's own displacement
  * of the vertex times SEAL_SHAPE(s) (0 at and inside the middle points, so FDPs 2.6–2.9 keep their FAPs' meaning,
  * rising smoothly to 1 at SEAL_END of the half-width). src/face/lip-seal.ts drives them per frame with the midpoint's
  * opening (from the FAP) times how far the inner corner is drawn in beyond the outer one.
@@ -289,7 +292,7 @@ export function sealShape(s: number): number {
 /** Displacement (m) of vertex v for lip seal `seal` at `ref` (the opening of its midpoint, m): the negated vertical share of that midpoint FAP's morph. */
 export function sealDisplacement(seal: { fap: number }, ref: number, v: DeformVertex, a: DeformAnchors, out: V3): void {
   fapDisplacement(seal.fap, ref, v, a, out);
-  // a positive FAP 8/9 lowers the upper lip, 10/11 raises the lower one: an opening is a negative FAP, and the seal
+  // a positive FAP 8/9 (55/56) lowers the upper lip, 10/11 (57/58) raises the lower one: an opening is a negative FAP, and the seal
   // moves the vertex back by the shape's share of it, i.e. along the FAP's own (positive) displacement, vertically
   out[0] = 0; out[1] *= sealShape(v.p[0] / MOUTH_W); out[2] = 0;
 }

@@ -1,4 +1,4 @@
-// Rounded lips meet between the aperture and the corners (issue 11.4): the lateral seal morphs take back the midpoint FAPs' (8–11) opening toward the corners as the inner lip corners (FAPs 6/7, ISO/IEC 14496-2 2.4/2.5) are drawn in beyond the outer ones (53/54, 8.3/8.4).
+// Rounded lips meet between the aperture and the corners (issue 11.4): the lateral seal morphs take back the midpoint FAPs' opening toward the corners — the inner contour's (8–11) and the outer contour's (55–58) — as the inner lip corners (FAPs 6/7, ISO/IEC 14496-2 2.4/2.5) are drawn in beyond the outer ones (53/54, 8.3/8.4).
 import type { Mesh } from 'three';
 import type { FapFrame } from '../core/fap.js';
 import type { Fapu } from '../core/fapu.js';
@@ -6,12 +6,16 @@ import type { Fapu } from '../core/fapu.js';
 /**
  * The seal morph targets, per side and lip, and the midpoint FAP whose opening each takes back: built in
  * scripts/head/deform.ts as that FAP's own vertical displacement times a shape that is 0 at the middle points
- * (2.6–2.9 keep their FAPs' meaning) and 1 from 0.85 of the half-width to the corner, at an opening of
- * LIP_SEAL_REF metres.
+ * (2.6–2.9, 8.5–8.8 keep their FAPs' meaning) and 1 from SEAL_END (0.75) of the half-width to the corner, at an
+ * opening of LIP_SEAL_REF metres. The inner-contour seals (8–11) bring the lips' edges together; the outer-contour
+ * seals (55–58, since 17 Dec evening) bring their vermilion borders back to the neutral face's there, so the sealed
+ * lateral lips are closed lips of their resting thickness, not lips stretched open round a closed slit.
  */
 export const LIP_SEAL_TARGETS: ReadonlyArray<{ name: string; fap: number; inner: number; outer: number }> = [
   { name: 'lip_seal_l_upper', fap: 8, inner: 6, outer: 53 }, { name: 'lip_seal_r_upper', fap: 9, inner: 7, outer: 54 },
   { name: 'lip_seal_l_lower', fap: 10, inner: 6, outer: 53 }, { name: 'lip_seal_r_lower', fap: 11, inner: 7, outer: 54 },
+  { name: 'lip_seal_l_upper_outer', fap: 55, inner: 6, outer: 53 }, { name: 'lip_seal_r_upper_outer', fap: 56, inner: 7, outer: 54 },
+  { name: 'lip_seal_l_lower_outer', fap: 57, inner: 6, outer: 53 }, { name: 'lip_seal_r_lower_outer', fap: 58, inner: 7, outer: 54 },
 ];
 
 /** The midpoint opening (m) a seal target is built for. */
@@ -50,15 +54,16 @@ export function findLipSeals(meshes: readonly Mesh[]): LipSealBinding[] {
 
 /**
  * The seal's influence for target t of a frame: that lip's opening at the middle point (m, from its FAP in MNS; at
- * most the gap between the two lips there, so lips pressed together are never pulled across each other) times how
+ * most the gap between the two lips' contours there, so lips pressed together are never pulled across each other) times how
  * far the inner corner is drawn in beyond the outer one (0..1).
  */
 export function lipSealInfluence(t: { fap: number; inner: number; outer: number }, frame: FapFrame, fapu: Fapu): number {
   // stretch FAPs are positive outward on both sides (6/53 toward +x, 7/54 toward −x): drawn in = outer − inner
   const draw = (frame[t.outer] - frame[t.inner]) * fapu.MW / 1000;
   if (draw <= 0) return 0;
-  // 8/9 positive lower the upper lip, 10/11 positive raise the lower one: a negative value opens
-  const upperFap = t.fap <= 9 ? t.fap : t.fap - 2, lowerFap = upperFap + 2;
+  // 8/9 (55/56) positive lower the upper lip, 10/11 (57/58) positive raise the lower one: a negative value opens
+  const first = t.fap >= 55 ? 55 : 8;
+  const upperFap = t.fap - first < 2 ? t.fap : t.fap - 2, lowerFap = upperFap + 2;
   const gap = -(frame[upperFap] + frame[lowerFap]) * fapu.MNS / 1000;
   const opening = Math.min(gap, -frame[t.fap] * fapu.MNS / 1000);
   if (opening <= 0) return 0;

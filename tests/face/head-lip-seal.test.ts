@@ -58,7 +58,7 @@ function gapNear(g: Array<[number, number]>, s: number): number {
 }
 
 describe('lateral lip seal', () => {
-  it('the committed head carries the four seal targets on its lip mesh', () => {
+  it('the committed head carries the eight seal targets (inner and outer contour) on its lip mesh', () => {
     for (const t of LIP_SEAL_TARGETS) expect(lips.morphTargetDictionary![t.name]).toBeTypeOf('number');
   });
 
@@ -80,6 +80,30 @@ describe('lateral lip seal', () => {
     expect(gapNear(on, 0.45)).toBeCloseTo(gapNear(off, 0.45), 5);
   });
 
+  it('/o1/: the outer seals bring the lateral vermilion back toward the neutral face (closed lips of resting thickness)', () => {
+    const o = viseme('o1');
+    const outer = LIP_SEAL_TARGETS.filter((t) => t.fap >= 55).map((t) => lips.morphTargetDictionary![t.name]);
+    head.reset(); head.updateMorphs();
+    const P = lips.geometry.attributes.position;
+    const rest = Float32Array.from(P.array as Float32Array);
+    // the vertices the outer seals move
+    const moved: number[] = [];
+    const off = (drop: boolean) => {
+      head.applyFaps(o);
+      if (drop) for (const i of outer) lips.morphTargetInfluences![i] = 0;
+      head.updateMorphs();
+      return Float32Array.from(P.array as Float32Array);
+    };
+    const without = off(true), withSeal = off(false);
+    for (let v = 0; v < P.count; v++) if (Math.abs(withSeal[3 * v + 1] - without[3 * v + 1]) > 2e-4) moved.push(v);
+    expect(moved.length).toBeGreaterThan(10);
+    const dev = (a: Float32Array) => moved.reduce((sum, v) => sum + Math.abs(a[3 * v + 1] - rest[3 * v + 1]), 0) / moved.length;
+    expect(dev(withSeal)).toBeLessThan(0.75 * dev(without)); // 3.6 against 5.6 mm (the jaw and the lip centre FAPs still move them)
+    // only beyond the middle points
+    const halfW = Math.abs(head.meta.fdp['2.4'].position[0] - head.meta.fdp['2.5'].position[0]) / 2;
+    for (const v of moved) expect(Math.abs(rest[3 * v]) / halfW).toBeGreaterThan(0.5);
+  });
+
   it('unrounded /a1/ keeps its lens to the corners', () => {
     const a = viseme('a1');
     expect(gapNear(gaps(a, true), 0.75)).toBeCloseTo(gapNear(gaps(a, false), 0.75), 6);
@@ -93,6 +117,7 @@ describe('lateral lip seal', () => {
       (jaw, tm, bm, inner, outer) => {
         f.fill(0);
         f[3] = jaw; f[8] = f[9] = tm; f[10] = f[11] = bm; f[6] = f[7] = inner; f[53] = f[54] = outer;
+        f[55] = f[56] = 1.1 * tm; f[57] = f[58] = 1.1 * bm; // the outer contour a little beyond the inner (its seals act too)
         for (const [, g] of gaps(f)) expect(g).toBeGreaterThan(-LIP_PRESS - 3e-4);
       }), { numRuns: 100 });
   });
