@@ -8,7 +8,7 @@ import type { MpegHead } from '../../src/face/mpeg-head.js';
 import { LIP_PRESS } from '../../src/face/lip-contact.js';
 import { LIP_SEAL_TARGETS, lipSealInfluence } from '../../src/face/lip-seal.js';
 import { IT_VCV_PACK } from '../../src/lipdata/it-vcv.js';
-import { loadCommittedHead } from './committed-head.js';
+import { loadCommittedHead, slitPairs } from './committed-head.js';
 
 let head: MpegHead;
 let lips: Mesh;
@@ -17,23 +17,7 @@ let pairs: Array<[number, number, number]>;
 
 beforeAll(async () => {
   head = await loadCommittedHead();
-  const up = head.meta.fdp['2.2'];
-  lips = head.object.getObjectByName(up.mesh) as Mesh;
-  head.reset(); head.updateMorphs();
-  const P = lips.geometry.attributes.position;
-  const jaw = head.morphTarget(up.mesh, 3)!;
-  const halfW = Math.abs(head.meta.fdp['2.4'].position[0] - head.meta.fdp['2.5'].position[0]) / 2;
-  const y0 = P.getY(up.vertex), seen = new Map<string, number>();
-  pairs = [];
-  for (let v = 0; v < P.count; v++) {
-    if (Math.abs(P.getY(v) - y0) > 0.003 || P.getZ(v) < 0.05) continue;
-    const k = `${P.getX(v).toFixed(7)},${P.getY(v).toFixed(7)},${P.getZ(v).toFixed(7)}`;
-    const o = seen.get(k);
-    if (o === undefined) { seen.set(k, v); continue; }
-    const [a, c] = jaw[3 * v + 1] <= jaw[3 * o + 1] ? [o, v] : [v, o];
-    pairs.push([P.getX(v) / halfW, a, c]);
-  }
-  pairs.sort((p, q) => p[0] - q[0]);
+  ({ lips, pairs } = slitPairs(head));
 });
 
 function viseme(k: string): FapFrame {

@@ -4,31 +4,18 @@ import type { Mesh } from 'three';
 import { createFapFrame } from '../../src/core/fap.js';
 import type { MpegHead } from '../../src/face/mpeg-head.js';
 import { buildStills, type Still } from '../../scripts/head/vcv-stills.js';
-import { loadCommittedHead } from './committed-head.js';
+import { LIP_PRESS } from '../../src/face/lip-contact.js';
+import { loadCommittedHead, slitPairs } from './committed-head.js';
 
 let head: MpegHead;
 let lips: Mesh;
 /** The doubled slit vertices [x / half-width, upper, lower]. */
-const pairs: Array<[number, number, number]> = [];
+let pairs: Array<[number, number, number]>;
 let stills: Still[];
 
 beforeAll(async () => {
   head = await loadCommittedHead();
-  const up = head.meta.fdp['2.2'];
-  lips = head.object.getObjectByName(up.mesh) as Mesh;
-  head.reset(); head.updateMorphs();
-  const P = lips.geometry.attributes.position;
-  const jaw = head.morphTarget(up.mesh, 3)!;
-  const halfW = Math.abs(head.meta.fdp['2.4'].position[0] - head.meta.fdp['2.5'].position[0]) / 2;
-  const y0 = P.getY(up.vertex), seen = new Map<string, number>();
-  for (let v = 0; v < P.count; v++) {
-    if (Math.abs(P.getY(v) - y0) > 0.003 || P.getZ(v) < 0.05) continue;
-    const k = `${P.getX(v).toFixed(7)},${P.getY(v).toFixed(7)},${P.getZ(v).toFixed(7)}`;
-    const o = seen.get(k);
-    if (o === undefined) { seen.set(k, v); continue; }
-    const [a, c] = jaw[3 * v + 1] <= jaw[3 * o + 1] ? [o, v] : [v, o]; // the jaw lowers the lower lip's copy more
-    pairs.push([P.getX(v) / halfW, a, c]);
-  }
+  ({ lips, pairs } = slitPairs(head));
   stills = buildStills();
 });
 
@@ -49,13 +36,14 @@ describe('bilabial stills of the MediaPipe check', () => {
     expect(Math.max(...pairs.map((p) => p[0]))).toBeGreaterThan(0.8);
   });
 
-  it('close the lips along the whole slit (no gap, pressed at the middle) in all seven contexts', () => {
+  it('close the lips along the whole slit (no gap) in all seven contexts', () => {
     const bilabial = stills.filter((s) => s.cls === 'bilabial');
     expect(bilabial).toHaveLength(7);
     for (const s of bilabial) {
       const g = slitGaps(s);
       expect(Math.max(...g), s.word).toBeLessThanOrEqual(1e-6);
-      expect(Math.min(...g), s.word).toBeLessThan(0); // pressed: the lips overlap a little (lip-contact.ts LIP_PRESS)
+      // and not through each other: the core's closures bring the inner contour to contact (FAP 4 = −20, 5 = +20), at most pressed by LIP_PRESS
+      expect(Math.min(...g), s.word).toBeGreaterThan(-LIP_PRESS - 3e-4);
     }
   });
 
