@@ -27,7 +27,7 @@ export interface PrpPlot {
  * CSS transform (strings precomputed per pixel column), so a frame neither redraws nor allocates.
  */
 export function createPrpPlot(canvas: HTMLCanvasElement): PrpPlot {
-  const lctx = canvas.getContext('2d', { willReadFrequently: true })!;
+  const lctx = canvas.getContext('2d')!;
   const host = canvas.parentElement!;
   if (getComputedStyle(host).position === 'static') host.style.position = 'relative';
   const head = document.createElement('div');

@@ -33,8 +33,6 @@ describe('the demo’s first sound', () => {
     expect(await page.evaluate(`${hook}.faceReady`)).toBe(false);
     await release();
     await page.waitForFunction(`${hook}.faceReady === true`, null, { timeout: 120000 });
-    // The plot is drawn on the CPU: on software WebGL a GPU-drawn 2D canvas is one more GPU context to start before the head's.
-    expect(await page.evaluate(`document.getElementById('plot').getContext('2d').getContextAttributes().willReadFrequently`)).toBe(true);
     expect(errors).toEqual([]);
     await page.context().close();
   }, 300000);
