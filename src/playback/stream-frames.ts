@@ -107,6 +107,13 @@ export function createStreamFrames(fps: number): StreamFrames {
         const j = i < hi ? i + 1 : i;
         const k = x - i;
         const bi = blockOf(i);
+        if (bi < 0) {
+          // i falls between two pieces (one spliced in after the stored end): hold the earlier piece's last frame
+          // (blockOf left the cursor on the later piece)
+          const held = blocks[cursor - 1] ?? blocks[0];
+          for (let c = 0; c < faps.length; c++) out[faps[c]] = held.fap[c][held.count - 1];
+          return out;
+        }
         const a = blocks[bi];
         const ai = i - a.start;
         // frame j is in the same block or the next one
