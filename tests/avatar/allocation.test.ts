@@ -1,13 +1,15 @@
 // "Allocation-free per frame" (issue 12): a frame of the solver and of applyFaps on the ARKit and Oculus test avatars makes
-// no garbage; a child Node with a 1 MB young generation counts the collections of 200 000 frames (the reference that
-// allocates one small object a frame makes several). Optimisation is synchronous there (--no-concurrent-recompilation):
-// the count depends on what the code allocates, not on how busy the machine is.
+// no garbage; a child Node with a 1 MB young generation counts the young-generation collections of 200 000 frames (the
+// reference that allocates one small object a frame makes several). Optimisation is synchronous there
+// (--no-concurrent-recompilation) and only scavenges are counted (they come from allocation alone; a major collection an
+// earlier phase started may end at any time, and did once under load): the count depends on what the code allocates, not
+// on how busy the machine is.
 import { execFileSync } from 'node:child_process';
 import { describe, expect, it } from 'vitest';
 
 describe('per-frame allocation', () => {
   it('the solver and applyFaps allocate nothing a collector has to take back', () => {
-    const out = execFileSync(process.execPath, ['--max-semi-space-size=1', '--no-concurrent-recompilation', '--import', 'tsx', 'tests/avatar/fixtures/allocation-probe.ts'], { encoding: 'utf8' });
+    const out = execFileSync(process.execPath, ['--max-semi-space-size=1', '--no-concurrent-recompilation', '--expose-gc', '--import', 'tsx', 'tests/avatar/fixtures/allocation-probe.ts'], { encoding: 'utf8' });
     const counts = JSON.parse(out.trim().split('\n').pop()!) as Record<string, number>;
     expect(counts['one object a frame (reference)'], 'the probe sees an allocation of 32 bytes a frame').toBeGreaterThan(2);
     expect(counts['solver, 52 shapes']).toBe(0);
