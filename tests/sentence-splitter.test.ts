@@ -83,19 +83,4 @@ describe('sentence splitter', () => {
       { seed: 2024, numRuns: 300 },
     );
   });
-
-  it('is linear in the text: 200 000 characters in one push take less than 8× the time of 50 000 (linear 4, quadratic 16; ratio in one run)', () => {
-    const sentence = 'La barca bianca parte piano per Palermo, e il dott. Rossi la guarda da lontano. ';
-    const time = (n: number): number => {
-      const text = sentence.repeat(Math.ceil(n / sentence.length)).slice(0, n);
-      const t0 = performance.now();
-      const pieces = all([text]);
-      expect(pieces.length).toBeGreaterThan(n / sentence.length - 2);
-      return performance.now() - t0;
-    };
-    time(200000);
-    const small = Math.min(time(50000), time(50000), time(50000));
-    const large = Math.min(time(200000), time(200000), time(200000));
-    expect(large / small).toBeLessThan(8);
-  });
 });

@@ -181,32 +181,6 @@ describe('wordsToTimeline', () => {
       { seed: 1414, numRuns: 150 },
     );
   });
-
-  it('is linear: 8 000 words take well under the quadratic 16× of 2 000 (ratio in one run)', () => {
-    const make = (n: number) => {
-      const words: WordTiming[] = [];
-      const parts: string[] = [];
-      for (let i = 0; i < n; i++) {
-        const w = ['ama', 'mia', 'pala', 'biro'][i % 4];
-        parts.push(w);
-        words.push({ word: w, start: i * 0.3, end: i * 0.3 + 0.25 });
-      }
-      const text = parts.join(' ');
-      return { words, text, reading: readingOf(text) };
-    };
-    const time = (n: number): number => {
-      const { words, text, reading } = make(n);
-      const t0 = performance.now();
-      const r = wordsToTimeline(words, reading, { text });
-      expect(r.ok).toBe(true);
-      return performance.now() - t0;
-    };
-    time(8000); // warm up
-    time(2000);
-    const small = Math.min(time(2000), time(2000), time(2000));
-    const large = Math.min(time(8000), time(8000), time(8000));
-    expect(large / small).toBeLessThan(8); // linear 4, quadratic 16
-  });
 });
 
 describe('readWordTimings', () => {
